@@ -1,0 +1,77 @@
+# libmixture: three-scale mixture rules and constitutive models (Sect. 3-4 of
+# the reference paper). A CMake project of its own: `cmake -S libmixture -B b`.
+# This release is the skeleton of the C API (status codes, messages,
+# versions); the models arrive in the next minor version.
+cmake_minimum_required(VERSION 3.25)
+project(mixture VERSION 0.1.0 DESCRIPTION "Three-scale mixture rules and constitutive models for geomaterials"
+        LANGUAGES C CXX)
+
+set(MIXTURE_SOVERSION 0)
+
+include(GNUInstallDirs)
+include(GenerateExportHeader)
+include(CMakePackageConfigHelpers)
+
+add_library(mixture_objects OBJECT
+  src/capi/status.cpp)
+target_compile_features(mixture_objects PUBLIC cxx_std_20)
+set_target_properties(mixture_objects PROPERTIES
+  CXX_EXTENSIONS OFF
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+configure_file(include/mixture/mixture_version.h.in include/mixture/mixture_version.h @ONLY)
+generate_export_header(mixture_objects
+  BASE_NAME MIXTURE
+  EXPORT_MACRO_NAME MIXTURE_API
+  EXPORT_FILE_NAME include/mixture/mixture_export.h)
+target_include_directories(mixture_objects
+  PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+if(DEFINED BUILD_SHARED_LIBS AND NOT BUILD_SHARED_LIBS)
+  target_compile_definitions(mixture_objects PUBLIC MIXTURE_STATIC_DEFINE)
+  add_library(mixture STATIC $<TARGET_OBJECTS:mixture_objects>)
+  target_compile_definitions(mixture INTERFACE MIXTURE_STATIC_DEFINE)
+else()
+  target_compile_definitions(mixture_objects PRIVATE mixture_objects_EXPORTS)
+  add_library(mixture SHARED $<TARGET_OBJECTS:mixture_objects>)
+endif()
+add_library(mixture::mixture ALIAS mixture)
+set_target_properties(mixture PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${MIXTURE_SOVERSION}
+  EXPORT_NAME mixture)
+target_include_directories(mixture PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+install(TARGETS mixture EXPORT mixtureTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES
+  include/mixture/mixture.h
+  ${CMAKE_CURRENT_BINARY_DIR}/include/mixture/mixture_version.h
+  ${CMAKE_CURRENT_BINARY_DIR}/include/mixture/mixture_export.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mixture)
+install(FILES CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+set(MIXTURE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mixture)
+install(EXPORT mixtureTargets NAMESPACE mixture:: DESTINATION ${MIXTURE_CMAKE_DIR})
+configure_package_config_file(cmake/mixtureConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/mixtureConfig.cmake
+  INSTALL_DESTINATION ${MIXTURE_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mixtureConfigVersion.cmake
+  VERSION ${PROJECT_VERSION}
+  COMPATIBILITY SameMajorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/mixtureConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/mixtureConfigVersion.cmake
+  DESTINATION ${MIXTURE_CMAKE_DIR})
+configure_file(cmake/mixture.pc.in ${CMAKE_CURRENT_BINARY_DIR}/mixture.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mixture.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,526 @@
+/*
+ * vof.h -- the stable C API of libvof: 2D geometry kernel, mesh topology and
+ * (in later releases) volume-of-fluid reconstruction and propagation for the
+ * multi-material ALE method of Aubram, Savidis & Rackwitz (2015).
+ *
+ * This header is the manual. Read the conventions first.
+ *
+ * CONVENTIONS
+ *  - Every function returns a vof_status; VOF_SUCCESS (0) means success.
+ *    On failure the outputs are left untouched unless stated otherwise, and
+ *    vof_last_error_message() returns a sentence naming what was wrong.
+ *  - No function aborts, throws, prints, or keeps global mutable state.
+ *  - Points are passed as interleaved coordinates: xy[2*i] = x_i,
+ *    xy[2*i+1] = y_i, for i = 0 .. n-1. A polygon is the closed path through
+ *    its n vertices; the closing vertex is NOT repeated.
+ *  - Counts and indices are int64_t; all arrays are owned by the caller.
+ *    Functions that produce variable-size output take capacities, always
+ *    report the required sizes, and return VOF_ERROR_BUFFER_TOO_SMALL (writing
+ *    no output) when a capacity is too small: call once with capacity 0 and
+ *    NULL buffers to query, allocate, call again.
+ *  - Units: libvof is unit-agnostic; areas come in the square of the length
+ *    unit of the coordinates.
+ *  - Orientation: counter-clockwise polygons have positive signed area.
+ *
+ * TOLERANCE POLICY
+ *  - Predicates (orientation, and every classification derived from it:
+ *    segment relations, point-in-polygon, on-boundary, vertex-on-edge in
+ *    clipping) are EXACT: they use adaptive-precision floating-point
+ *    expansions (Shewchuk-style), so degenerate configurations are decided
+ *    consistently and no two answers can contradict each other. There is no
+ *    epsilon anywhere in a predicate.
+ *  - Constructions (intersection points, areas, centroids, clipped vertices)
+ *    are computed in double precision and carry ordinary rounding error,
+ *    relative to the magnitude of the input coordinates.
+ *  - NaN or infinite input coordinates are rejected with VOF_ERROR_NOT_FINITE.
+ *
+ * THREAD SAFETY
+ *  - All geometry functions are reentrant. A vof_mesh is immutable after
+ *    creation: any number of threads may query the same mesh concurrently.
+ *  - The last-error message is thread-local; it is valid until the next libvof
+ *    call on the same thread. Every call sets it (to "" on success).
+ */
+#ifndef VOF_VOF_H
+#define VOF_VOF_H
+
+#include <stdint.h>
+
+#include "vof/vof_export.h"
+#include "vof/vof_version.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------------------ */
+/* Status codes. Values are pinned: they are never renumbered or reused.     */
+/* ------------------------------------------------------------------------ */
+#define VOF_STATUS_LIST(X)                                                    \
+  X(VOF_SUCCESS, 0, "success")                                                \
+  X(VOF_ERROR_NULL_POINTER, 1, "a required pointer argument is NULL")        \
+  X(VOF_ERROR_INVALID_ARGUMENT, 2,                                            \
+    "an argument is outside its documented range")                            \
+  X(VOF_ERROR_NOT_FINITE, 3, "an input value is NaN or infinite")            \
+  X(VOF_ERROR_DEGENERATE_GEOMETRY, 4,                                         \
+    "degenerate geometry where a proper one is required")                     \
+  X(VOF_ERROR_BUFFER_TOO_SMALL, 5,                                            \
+    "an output capacity is smaller than the reported required size")          \
+  X(VOF_ERROR_INVALID_MESH, 6,                                                \
+    "invalid mesh: inverted, degenerate, non-manifold or duplicate element, " \
+    "or an index out of range")                                               \
+  X(VOF_ERROR_OUT_OF_MEMORY, 7, "memory allocation failed")                  \
+  X(VOF_ERROR_INTERNAL, 8, "internal error in libvof (please report it)")
+
+/** @brief Status returned by every libvof function (int-sized). */
+typedef enum vof_status {
+#define VOF_STATUS_ENUMERATOR_(name, value, text) name = value,
+  VOF_STATUS_LIST(VOF_STATUS_ENUMERATOR_)
+#undef VOF_STATUS_ENUMERATOR_
+  VOF_STATUS_FORCE_INT32_ = 0x7fffffff
+} vof_status;
+
+/** @brief Static, never-NULL description of a status code. */
+VOF_API const char *vof_status_string(vof_status status);
+
+/** @brief Detailed message of the last libvof call on this thread ("" after
+ *  a success). The pointer stays valid until the next libvof call on this
+ *  thread. Never NULL. */
+VOF_API const char *vof_last_error_message(void);
+
+/* ------------------------------------------------------------------------ */
+/* Versions. Compare VOF_VERSION_NUMBER (the header you compiled against)    */
+/* with vof_version_number() (the library you loaded).                       */
+/* ------------------------------------------------------------------------ */
+
+/** @brief Run-time version, encoded as VOF_VERSION_NUMBER is. */
+VOF_API uint32_t vof_version_number(void);
+/** @brief Run-time version as "MAJOR.MINOR.PATCH" (static text). */
+VOF_API const char *vof_version_string(void);
+
+/* ------------------------------------------------------------------------ */
+/* Predicates                                                                 */
+/* ------------------------------------------------------------------------ */
+
+/**
+ * @brief Exact orientation of the triple (a, b, c).
+ * @param[out] orientation +1 if a, b, c turn counter-clockwise, -1 if
+ *             clockwise, 0 if exactly collinear (exact arithmetic).
+ */
+VOF_API vof_status vof_orient2d(const double a[2], const double b[2],
+                                const double c[2], int32_t *orientation);
+
+/* ------------------------------------------------------------------------ */
+/* Polygon area and moments, eq. (61)                                        */
+/* ------------------------------------------------------------------------ */
+
+/** @brief The two forms of eq. (61). */
+typedef enum vof_area_formula {
+  /** V = 1/2 sum (x_I y_{I+1} - x_{I+1} y_I)           (2M multiplications) */
+  VOF_AREA_CROSS_PRODUCT = 0,
+  /** V = 1/2 sum x_I (y_{I+1} - y_{I-1})                (M multiplications)  */
+  VOF_AREA_REDUCED = 1
+} vof_area_formula;
+
+/**
+ * @brief Signed area of a polygon (positive if counter-clockwise), eq. (61).
+ * For a self-intersecting polygon the lobes count with the sign of their
+ * orientation (a figure-8 has area 0), as the paper notes.
+ * @param[in] n number of vertices, n >= 3
+ * @param[in] xy 2n interleaved coordinates
+ */
+VOF_API vof_status vof_polygon_area(int64_t n, const double *xy,
+                                    vof_area_formula formula, double *area);
+
+/**
+ * @brief Signed area and first moments (integral of x and of y over the
+ * polygon, signed like the area).
+ * @param[out] first_moment {Q_x, Q_y} = {int x dA, int y dA}
+ */
+VOF_API vof_status vof_polygon_moments(int64_t n, const double *xy,
+                                       double *area, double first_moment[2]);
+
+/**
+ * @brief Centroid = first moment / area. Returns VOF_ERROR_DEGENERATE_GEOMETRY
+ * if the signed area is zero.
+ */
+VOF_API vof_status vof_polygon_centroid(int64_t n, const double *xy,
+                                        double centroid[2]);
+
+/* ------------------------------------------------------------------------ */
+/* Segment-segment intersection                                               */
+/* ------------------------------------------------------------------------ */
+
+/** @brief How two closed segments [p0,p1] and [q0,q1] meet. */
+typedef enum vof_segment_relation {
+  /** Not parallel (or one is a point), no common point. */
+  VOF_SEGMENTS_DISJOINT = 0,
+  /** Parallel, on two distinct lines. */
+  VOF_SEGMENTS_PARALLEL_DISJOINT = 1,
+  /** On the same line, no common point. */
+  VOF_SEGMENTS_COLLINEAR_DISJOINT = 2,
+  /** Exactly one common point, interior to both segments. */
+  VOF_SEGMENTS_CROSSING = 3,
+  /** Exactly one common point, an endpoint of at least one segment (this
+   *  includes a zero-length segment lying on the other segment). */
+  VOF_SEGMENTS_TOUCHING = 4,
+  /** Collinear with a common part of positive length. */
+  VOF_SEGMENTS_OVERLAPPING = 5
+} vof_segment_relation;
+
+/**
+ * @brief Classify the intersection of two closed segments and construct it.
+ * A zero-length segment (p0 == p1) is treated as the point p0.
+ * @param[out] relation the classification (exact)
+ * @param[out] points up to two points {x0,y0,x1,y1}: the common point for
+ *             CROSSING/TOUCHING, the ends of the overlap (ordered from p0
+ *             towards p1) for OVERLAPPING
+ * @param[out] n_points 0, 1 or 2
+ */
+VOF_API vof_status vof_segment_intersect(const double p0[2], const double p1[2],
+                                         const double q0[2], const double q1[2],
+                                         vof_segment_relation *relation,
+                                         double points[4], int32_t *n_points);
+
+/* ------------------------------------------------------------------------ */
+/* Point in polygon                                                           */
+/* ------------------------------------------------------------------------ */
+
+/** @brief Location of a point relative to a polygon. */
+typedef enum vof_location {
+  VOF_OUTSIDE = 0,
+  VOF_INSIDE = 1,
+  VOF_ON_BOUNDARY = 2
+} vof_location;
+
+/**
+ * @brief Crossing-number (even-odd) test. Works for convex, non-convex and
+ * self-intersecting polygons; a point on any edge is VOF_ON_BOUNDARY (exact).
+ */
+VOF_API vof_status vof_point_in_polygon_crossing(const double p[2], int64_t n,
+                                                 const double *xy,
+                                                 vof_location *location);
+
+/**
+ * @brief Winding-number (non-zero) test.
+ * @param[out] winding_number number of counter-clockwise turns of the
+ *             polygon around p (0 if p is on the boundary)
+ * @param[out] location VOF_INSIDE if the winding number is non-zero
+ */
+VOF_API vof_status vof_point_in_polygon_winding(const double p[2], int64_t n,
+                                                const double *xy,
+                                                int32_t *winding_number,
+                                                vof_location *location);
+
+/* ------------------------------------------------------------------------ */
+/* Clipping by a half-plane                                                   */
+/* ------------------------------------------------------------------------ */
+/*
+ * The kept half-plane is the material side of the interface line in Hesse
+ * normal form, eq. (62):  { x : normal . x - d <= 0 }.  The normal points out
+ * of the kept region and need not be of unit length.
+ */
+
+/**
+ * @brief Area of the part of a polygon inside the half-plane (allocation-free;
+ * the fast path used by volume-of-fluid methods). Signed like the polygon.
+ */
+VOF_API vof_status vof_clip_halfplane_area(int64_t n, const double *xy,
+                                           const double normal[2], double d,
+                                           double *area);
+
+/**
+ * @brief The part of a simple polygon inside the half-plane, as separate
+ * pieces (a non-convex polygon may fall apart into several).
+ * Each piece keeps the orientation of the input polygon.
+ * @param[in] piece_capacity number of pieces piece_offsets can describe
+ *            (piece_offsets has piece_capacity + 1 entries)
+ * @param[in] vertex_capacity number of vertices piece_xy can hold
+ * @param[out] piece_offsets piece k has vertices piece_offsets[k] ..
+ *             piece_offsets[k+1]-1 of piece_xy (0-based)
+ * @param[out] piece_xy interleaved vertex coordinates
+ * @param[out] n_pieces required/produced number of pieces (always set)
+ * @param[out] n_vertices required/produced number of vertices (always set)
+ */
+VOF_API vof_status vof_clip_halfplane(int64_t n, const double *xy,
+                                      const double normal[2], double d,
+                                      int64_t piece_capacity,
+                                      int64_t vertex_capacity,
+                                      int64_t *piece_offsets, double *piece_xy,
+                                      int64_t *n_pieces, int64_t *n_vertices);
+
+/* ------------------------------------------------------------------------ */
+/* General polygon clipping (Greiner & Hormann, with Kim & Kim degeneracies) */
+/* ------------------------------------------------------------------------ */
+/*
+ * Inputs may be non-convex and self-intersecting; the region of a polygon is
+ * defined by the even-odd rule. The result is a list of simple polygons:
+ * outer boundaries counter-clockwise, holes clockwise, so that the area of
+ * the result is the sum of the signed areas of its polygons. Polygons of the
+ * result may touch each other at isolated points.
+ */
+
+/** @brief Boolean set operation of regions A and B. */
+typedef enum vof_boolean_op {
+  VOF_BOOLEAN_INTERSECTION = 0, /**< A and B     */
+  VOF_BOOLEAN_UNION = 1,        /**< A or B      */
+  VOF_BOOLEAN_DIFFERENCE = 2    /**< A and not B */
+} vof_boolean_op;
+
+/**
+ * @brief Boolean operation of two polygons; output layout and capacity rules
+ * as for vof_clip_halfplane.
+ */
+VOF_API vof_status vof_polygon_boolean(vof_boolean_op op, int64_t n_a,
+                                       const double *a_xy, int64_t n_b,
+                                       const double *b_xy,
+                                       int64_t polygon_capacity,
+                                       int64_t vertex_capacity,
+                                       int64_t *polygon_offsets,
+                                       double *polygon_xy, int64_t *n_polygons,
+                                       int64_t *n_vertices);
+
+/** @brief Area of the result of vof_polygon_boolean (no output buffers). */
+VOF_API vof_status vof_polygon_boolean_area(vof_boolean_op op, int64_t n_a,
+                                            const double *a_xy, int64_t n_b,
+                                            const double *b_xy, double *area);
+
+/* ------------------------------------------------------------------------ */
+/* Polygons and round regions                                                 */
+/* ------------------------------------------------------------------------ */
+
+/**
+ * @brief Exact signed area of polygon ∩ disk (straight pieces by eq. (61),
+ * arcs by circular sectors), signed like the polygon.
+ * @param[in] radius > 0
+ */
+VOF_API vof_status vof_polygon_disk_area(int64_t n, const double *xy,
+                                         const double center[2], double radius,
+                                         double *area);
+
+/**
+ * @brief Exact signed area of polygon ∩ ellipse.
+ * @param[in] semi_axes {a, b} > 0: a along the direction at angle `rotation`
+ *            (radians, counter-clockwise from the x axis), b across it
+ */
+VOF_API vof_status vof_polygon_ellipse_area(int64_t n, const double *xy,
+                                            const double center[2],
+                                            const double semi_axes[2],
+                                            double rotation, double *area);
+
+/* ------------------------------------------------------------------------ */
+/* Interface positioning (Sect. 5.3)                                          */
+/* ------------------------------------------------------------------------ */
+
+/**
+ * @brief Line constant d of the interface n . x - d = 0, eq. (62), such that
+ * the material side { x : n . x - d <= 0 } covers exactly the given volume
+ * fraction of the polygon (volume matching). Solved in closed form: the
+ * truncated area is piecewise quadratic in d between the sorted vertex
+ * projections; the bracketing piece is found and its quadratic solved (no
+ * iteration).
+ * @param[in] n, xy a simple counter-clockwise polygon with positive area
+ * @param[in] normal interface normal pointing out of the material (need not
+ *            be of unit length; d refers to the normal as given)
+ * @param[in] fraction volume fraction in [0, 1]; 0 and 1 give the smallest
+ *            and largest vertex projection
+ * @param[out] d the line constant
+ */
+VOF_API vof_status vof_line_constant(int64_t n, const double *xy,
+                                     const double normal[2], double fraction,
+                                     double *d);
+
+/* ------------------------------------------------------------------------ */
+/* Mesh topology (Alg. 3, Alg. 4)                                             */
+/* ------------------------------------------------------------------------ */
+/*
+ * A mesh of n_elements polygonal elements (triangles, quadrilaterals and
+ * general polygons mixed) given in CSR form: element e has the nodes
+ * element_nodes[element_offsets[e] - base .. element_offsets[e+1] - base - 1]
+ * in counter-clockwise order, where base is the index base (0 for C, 1 for
+ * Fortran). The index base applies to EVERY index that crosses the API:
+ * node and element numbers, CSR offsets (element_offsets[0] == base), and the
+ * local node/edge number I of an element. Local edge I joins local node I to
+ * local node next(I).
+ *
+ * Partitioned meshes: elements 0 .. n_owned_elements-1 (in base) are owned;
+ * the remaining ones are a halo supplied by the caller (e.g. the ghost layer
+ * of an MPI partition). Halo elements complete the neighbourhood of owned
+ * elements; their own free edges are marked VOF_HALO_FRONTIER.
+ *
+ * Boundary ghosts: each boundary edge of an owned element carries one ghost
+ * element, the mirror image of that element across the edge. Ghosts carry
+ * the zero-gradient value of the element they mirror (Sect. 5.3).
+ */
+
+/** @brief Opaque, immutable mesh handle. */
+typedef struct vof_mesh vof_mesh;
+
+/** Neighbour value for an edge on the domain boundary. */
+#define VOF_NO_ELEMENT (-1)
+/** Neighbour value for a free edge of a halo element. */
+#define VOF_HALO_FRONTIER (-2)
+
+/**
+ * @brief Create a mesh from caller arrays (copied; the caller keeps them).
+ * Rejected with VOF_ERROR_INVALID_MESH and a message naming the element:
+ * fewer than 3 nodes, a node index out of range or repeated in an element,
+ * clockwise (inverted) or zero-area (degenerate) elements, an edge shared by
+ * more than two elements or twice in the same direction (non-manifold), and
+ * two elements with the same node set (duplicate).
+ * @param[in] n_nodes number of nodes, node_xy has 2*n_nodes entries
+ * @param[in] n_elements number of elements, owned and halo
+ * @param[in] n_owned_elements owned elements come first; pass n_elements
+ *            for an unpartitioned mesh
+ * @param[in] element_offsets n_elements + 1 CSR offsets (in index base)
+ * @param[in] element_nodes node numbers (in index base)
+ * @param[in] index_base 0 or 1
+ * @param[out] mesh the new handle; release with vof_mesh_destroy
+ */
+VOF_API vof_status vof_mesh_create(int64_t n_nodes, const double *node_xy,
+                                   int64_t n_elements, int64_t n_owned_elements,
+                                   const int64_t *element_offsets,
+                                   const int64_t *element_nodes,
+                                   int32_t index_base, vof_mesh **mesh);
+
+/** @brief Release a mesh; accepts NULL and *mesh == NULL; sets *mesh = NULL. */
+VOF_API vof_status vof_mesh_destroy(vof_mesh **mesh);
+
+/**
+ * @brief Sizes of a mesh. Any output pointer may be NULL.
+ * @param[out] n_connectivity total number of element-node entries (the size
+ *             of element_nodes, and of the per-edge arrays below)
+ * @param[out] n_boundary_edges boundary edges of owned elements (= number of
+ *             boundary ghosts)
+ */
+VOF_API vof_status vof_mesh_sizes(const vof_mesh *mesh, int64_t *n_nodes,
+                                  int64_t *n_elements,
+                                  int64_t *n_owned_elements,
+                                  int64_t *n_connectivity,
+                                  int64_t *n_boundary_edges);
+
+/**
+ * @brief Elements connected to every node, Alg. 3, in CSR form.
+ * @param[out] offsets n_nodes + 1 entries (in index base)
+ * @param[out] elements n_connectivity entries, ascending per node
+ */
+VOF_API vof_status vof_mesh_node_elements(const vof_mesh *mesh, int64_t *offsets,
+                                          int64_t *elements);
+
+/**
+ * @brief Edge-adjacent elements adj(e, I), Alg. 4, laid out like
+ * element_nodes: adjacent[element_offsets[e] + I] is the element across edge
+ * I of element e, or VOF_NO_ELEMENT / VOF_HALO_FRONTIER.
+ * @param[out] adjacent n_connectivity entries
+ */
+VOF_API vof_status vof_mesh_edge_neighbours(const vof_mesh *mesh,
+                                            int64_t *adjacent);
+
+/**
+ * @brief Corner (vertex-only) neighbours of every element: elements sharing
+ * a node but no edge with it, ascending, in CSR form.
+ * @param[in] capacity capacity of elements
+ * @param[out] offsets n_elements + 1 entries (in index base)
+ * @param[out] elements the neighbours
+ * @param[out] n_total required/produced number of entries (always set)
+ */
+VOF_API vof_status vof_mesh_corner_neighbours(const vof_mesh *mesh,
+                                              int64_t capacity, int64_t *offsets,
+                                              int64_t *elements,
+                                              int64_t *n_total);
+
+/**
+ * @brief Permutations next(I) and prev(I) of the local nodes of an element.
+ */
+VOF_API vof_status vof_mesh_local_next_prev(const vof_mesh *mesh,
+                                            int64_t element, int32_t local_node,
+                                            int32_t *next, int32_t *prev);
+
+/**
+ * @brief Boundary edges of owned elements, ordered by element then local
+ * edge. Entry g is also boundary ghost g.
+ * @param[out] elements n_boundary_edges element numbers
+ * @param[out] local_edges n_boundary_edges local edge numbers
+ */
+VOF_API vof_status vof_mesh_boundary_edges(const vof_mesh *mesh,
+                                           int64_t *elements,
+                                           int32_t *local_edges);
+
+/**
+ * @brief Zero-gradient values of the boundary ghosts: ghost g takes the
+ * value of the element it mirrors.
+ * @param[in] element_values n_elements values
+ * @param[out] ghost_values n_boundary_edges values
+ */
+VOF_API vof_status vof_mesh_ghost_values(const vof_mesh *mesh,
+                                         const double *element_values,
+                                         double *ghost_values);
+
+/**
+ * @brief Geometry of boundary ghost g: the element mirrored across its
+ * boundary edge (counter-clockwise).
+ * @param[in] ghost ghost number (in index base)
+ * @param[in] capacity vertex capacity of xy
+ * @param[out] xy interleaved coordinates
+ * @param[out] n_vertices required/produced number of vertices (always set)
+ */
+VOF_API vof_status vof_mesh_ghost_polygon(const vof_mesh *mesh, int64_t ghost,
+                                          int64_t capacity, double *xy,
+                                          int64_t *n_vertices);
+
+/* ------------------------------------------------------------------------ */
+/* Initial volume fractions of material regions, eq. (68)                     */
+/* ------------------------------------------------------------------------ */
+/*
+ * f_e = |Omega_e ∩ R| / |Omega_e| for every element (owned and halo) of the
+ * mesh, written to fractions[0 .. n_elements-1] (element order of the mesh).
+ */
+
+/** @brief Region R a polygon (even-odd rule), by exact clipping. */
+VOF_API vof_status vof_mesh_volume_fractions_polygon(const vof_mesh *mesh,
+                                                     int64_t n,
+                                                     const double *region_xy,
+                                                     double *fractions);
+
+/** @brief Region R a disk, exactly. */
+VOF_API vof_status vof_mesh_volume_fractions_disk(const vof_mesh *mesh,
+                                                  const double center[2],
+                                                  double radius,
+                                                  double *fractions);
+
+/** @brief Region R an ellipse, exactly (arguments as vof_polygon_ellipse_area). */
+VOF_API vof_status vof_mesh_volume_fractions_ellipse(const vof_mesh *mesh,
+                                                     const double center[2],
+                                                     const double semi_axes[2],
+                                                     double rotation,
+                                                     double *fractions);
+
+/** @brief A level-set function: the region is { (x, y) : phi(x, y) < 0 }. */
+typedef double (*vof_level_set)(double x, double y, void *user_data);
+
+/**
+ * @brief Region R = { phi < 0 } by adaptive sub-cell integration: each
+ * element is split into a fan of triangles, refined by midpoint subdivision
+ * (always twice, at most twelve times) until the error estimated from one
+ * more level is below the tolerance, and the two levels are combined by
+ * Richardson extrapolation; on each sub-triangle the region is cut by the
+ * zero level of the linear interpolant of phi. Features smaller than about
+ * a quarter of an element may be missed.
+ * @param[in] phi called from the calling thread only; must be finite
+ * @param[in] tolerance requested error of each f_e, in (0, 1)
+ * @param[out] error_estimate achieved error: the largest, over the elements,
+ *             of the estimated sub-triangle errors summed and divided by V_e
+ *             -- an estimate of the size of the error of f_e, not a strict
+ *             bound; it exceeds the tolerance if twelve levels did not suffice
+ */
+VOF_API vof_status vof_mesh_volume_fractions_implicit(const vof_mesh *mesh,
+                                                      vof_level_set phi,
+                                                      void *user_data,
+                                                      double tolerance,
+                                                      double *fractions,
+                                                      double *error_estimate);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* VOF_VOF_H */

@@ -1,0 +1,74 @@
+// The C boundary: every extern "C" function body runs inside vof::capi::guard,
+// which turns exceptions into a status and a thread-local message, so that no
+// exception ever crosses into a C or Fortran caller.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/error.hpp"
+#include "geometry/vec2.hpp"
+#include "vof/vof.h"
+
+namespace vof::capi {
+
+/// Sets the thread-local last-error message (returned by
+/// vof_last_error_message) and returns the status unchanged.
+vof_status set_last_error(vof_status status, const char* message) noexcept;
+
+/// Empties the thread-local message (the success path: no allocation).
+void clear_last_error() noexcept;
+
+/// The thread-local message itself.
+const char* last_error_message_text() noexcept;
+
+/// Maps the exception in flight to a status and message; call only from a
+/// catch block.
+vof_status handle_exception() noexcept;
+
+/// Runs body() (which returns nothing and reports failure by throwing
+/// vof::Error) and returns VOF_SUCCESS, or the status of the failure.
+template <class Body>
+vof_status guard(Body&& body) noexcept {
+  try {
+    body();
+    clear_last_error();
+    return VOF_SUCCESS;
+  } catch (...) {
+    return handle_exception();
+  }
+}
+
+/// Throws VOF_ERROR_NULL_POINTER naming the argument if p is NULL.
+void require_pointer(const void* p, const char* name);
+
+/// Throws VOF_ERROR_INVALID_ARGUMENT unless n >= minimum.
+void require_count(std::int64_t n, std::int64_t minimum, const char* name);
+
+/// Throws VOF_ERROR_NOT_FINITE naming the first vertex of xy that is NaN or
+/// infinite (the slow path of read_points_into).
+[[noreturn]] void throw_not_finite_vertex(std::int64_t n, const double* xy, const char* name);
+
+/// Copies n interleaved points into out[0..n-1], throwing
+/// VOF_ERROR_NOT_FINITE (naming the argument and the vertex) on NaN or
+/// infinity. Inline and branch-free on the success path: it sits in front of
+/// every hot geometry kernel.
+inline void read_points_into(std::int64_t n, const double* xy, const char* name, Vec2* out) {
+  require_pointer(xy, name);
+  double finite_probe = 0.0;  // x * 0 is NaN exactly when x is NaN or infinite
+  for (std::int64_t i = 0; i < n; ++i) {
+    out[i] = {xy[2 * i], xy[2 * i + 1]};
+    finite_probe += xy[2 * i] * 0.0 + xy[2 * i + 1] * 0.0;
+  }
+  if (finite_probe != 0.0) throw_not_finite_vertex(n, xy, name);
+}
+
+/// Copies n interleaved points, throwing VOF_ERROR_NOT_FINITE (naming the
+/// argument and the vertex) on NaN or infinity.
+std::vector<Vec2> read_points(std::int64_t n, const double* xy, const char* name);
+
+/// Reads one point {x, y}, throwing VOF_ERROR_NOT_FINITE on NaN or infinity.
+Vec2 read_point(const double* xy, const char* name);
+
+}  // namespace vof::capi

@@ -1,0 +1,96 @@
+/* An external C99 program linking the installed libvof and libmixture: it
+ * calls the C API the way a hydrocode would and checks exact results. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <mixture/mixture.h>
+#include <vof/vof.h>
+
+static int failures = 0;
+static int checks = 0;
+
+static void check(int ok, const char *what) {
+  ++checks;
+  if (!ok) {
+    ++failures;
+    fprintf(stderr, "FAILED: %s (last error: %s)\n", what, vof_last_error_message());
+  }
+}
+
+static void geometry(void) {
+  const double square[8] = {0, 0, 2, 0, 2, 2, 0, 2};
+  const double shifted[8] = {1, 1, 3, 1, 3, 3, 1, 3};
+  const double normal[2] = {1, 0};
+  const double p[2] = {1, 1};
+  const double p0[2] = {0, 0}, p1[2] = {2, 2}, q0[2] = {0, 2}, q1[2] = {2, 0};
+  double area = 0, centroid[2] = {0, 0}, points[4], d = 0;
+  int32_t orientation = 0, n_points = 0;
+  vof_segment_relation relation = VOF_SEGMENTS_DISJOINT;
+  vof_location location = VOF_OUTSIDE;
+
+  check(vof_polygon_area(4, square, VOF_AREA_REDUCED, &area) == VOF_SUCCESS && area == 4.0, "area eq. (61)");
+  check(vof_polygon_centroid(4, square, centroid) == VOF_SUCCESS && centroid[0] == 1.0 && centroid[1] == 1.0,
+        "centroid");
+  check(vof_orient2d(p0, q1, p1, &orientation) == VOF_SUCCESS && orientation == 1, "orient2d");
+  check(vof_segment_intersect(p0, p1, q0, q1, &relation, points, &n_points) == VOF_SUCCESS &&
+            relation == VOF_SEGMENTS_CROSSING && n_points == 1 && points[0] == 1.0 && points[1] == 1.0,
+        "segment crossing");
+  check(vof_point_in_polygon_crossing(p, 4, square, &location) == VOF_SUCCESS && location == VOF_INSIDE,
+        "point in polygon");
+  check(vof_clip_halfplane_area(4, square, normal, 0.5, &area) == VOF_SUCCESS && area == 1.0, "half-plane clip");
+  check(vof_polygon_boolean_area(VOF_BOOLEAN_INTERSECTION, 4, square, 4, shifted, &area) == VOF_SUCCESS &&
+            fabs(area - 1.0) < 1e-15,
+        "polygon intersection");
+  check(vof_polygon_boolean_area(VOF_BOOLEAN_UNION, 4, square, 4, shifted, &area) == VOF_SUCCESS &&
+            fabs(area - 7.0) < 1e-15,
+        "polygon union");
+  check(vof_line_constant(4, square, normal, 0.25, &d) == VOF_SUCCESS && fabs(d - 0.5) < 1e-15,
+        "line constant by volume matching");
+  check(vof_polygon_disk_area(4, square, centroid, 0.5, &area) == VOF_SUCCESS &&
+            fabs(area - 0.785398163397448) < 1e-14,
+        "polygon-disk area");
+  check(vof_polygon_area(2, square, VOF_AREA_REDUCED, &area) == VOF_ERROR_INVALID_ARGUMENT &&
+            strlen(vof_last_error_message()) > 0,
+        "error status and message for n = 2");
+}
+
+/* 2 x 1 quads:  3---4---5
+ *               | 0 | 1 |
+ *               0---1---2   */
+static void topology(void) {
+  const double xy[12] = {0, 0, 1, 0, 2, 0, 0, 1, 1, 1, 2, 1};
+  const int64_t offsets[3] = {0, 4, 8};
+  const int64_t nodes[8] = {0, 1, 4, 3, 1, 2, 5, 4};
+  const int64_t inverted[8] = {0, 3, 4, 1, 1, 2, 5, 4};
+  vof_mesh *mesh = NULL;
+  int64_t n_nodes = 0, n_elements = 0, n_owned = 0, n_conn = 0, n_boundary = 0;
+  int64_t adjacent[8];
+  const double values[2] = {0.25, 0.75};
+  double ghosts[6];
+
+  check(vof_mesh_create(6, xy, 2, 2, offsets, nodes, 0, &mesh) == VOF_SUCCESS && mesh != NULL, "mesh create");
+  check(vof_mesh_sizes(mesh, &n_nodes, &n_elements, &n_owned, &n_conn, &n_boundary) == VOF_SUCCESS &&
+            n_nodes == 6 && n_elements == 2 && n_conn == 8 && n_boundary == 6,
+        "mesh sizes");
+  check(vof_mesh_edge_neighbours(mesh, adjacent) == VOF_SUCCESS && adjacent[1] == 1 && adjacent[7] == 0 &&
+            adjacent[0] == VOF_NO_ELEMENT,
+        "edge neighbours, Alg. 4");
+  check(vof_mesh_ghost_values(mesh, values, ghosts) == VOF_SUCCESS && ghosts[0] == 0.25 && ghosts[5] == 0.75,
+        "zero-gradient ghosts");
+  check(vof_mesh_destroy(&mesh) == VOF_SUCCESS && mesh == NULL, "mesh destroy");
+  check(vof_mesh_destroy(&mesh) == VOF_SUCCESS, "destroy of NULL");
+  check(vof_mesh_create(6, xy, 2, 2, offsets, inverted, 0, &mesh) == VOF_ERROR_INVALID_MESH && mesh == NULL &&
+            strstr(vof_last_error_message(), "element 0 is inverted") != NULL,
+        "inverted element rejected");
+}
+
+int main(void) {
+  check(vof_version_number() == VOF_VERSION_NUMBER, "vof header and library versions agree");
+  check(mixture_version_number() == MIXTURE_VERSION_NUMBER, "mixture header and library versions agree");
+  check(strcmp(mixture_status_string(MIXTURE_SUCCESS), "success") == 0, "mixture status string");
+  geometry();
+  topology();
+  printf("%d passed, %d failed\n", checks - failures, failures);
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,32 @@
+# GoogleTest suites of libvof. Each links the internal object library so it can
+# test C++ internals as well as the C API.
+function(vof_unit_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE vof_objects GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${VOF_INTERNAL_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;vof")
+endfunction()
+
+vof_unit_test(capi_status_test)
+vof_unit_test(predicates_test)
+vof_unit_test(polygon_area_test)
+vof_unit_test(segment_intersection_test)
+vof_unit_test(point_in_polygon_test)
+vof_unit_test(halfplane_clip_test)
+vof_unit_test(initialize_test)
+# --- polygon Boolean operations ---
+vof_unit_test(polygon_boolean_test)
+find_package(CGAL REQUIRED)
+vof_unit_test(polygon_boolean_oracle_test)
+target_link_libraries(polygon_boolean_oracle_test PRIVATE CGAL::CGAL)
+# CGAL's arrangement code performs a downcast that UBSan's vptr check flags
+# (in CGAL, not in libvof); the oracle's own code keeps every other check.
+target_compile_options(polygon_boolean_oracle_test PRIVATE -fno-sanitize=vptr)
+# --- end polygon Boolean operations ---
+# --- interface positioning ---
+vof_unit_test(line_constant_test)
+# --- end interface positioning ---
+# --- mesh topology ---
+vof_unit_test(topology_test)
+target_compile_definitions(topology_test PRIVATE VOF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# --- end mesh topology ---

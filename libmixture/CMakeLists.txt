@@ -41,6 +41,14 @@ else()
   add_library(mixture SHARED $<TARGET_OBJECTS:mixture_objects>)
 endif()
 add_library(mixture::mixture ALIAS mixture)
+# Hidden visibility keeps our own symbols local; the version script also
+# keeps template instantiations from the standard library headers out of
+# the dynamic symbol table, so the ABI is exactly the C API.
+get_target_property(mixture_type mixture TYPE)
+if(mixture_type STREQUAL "SHARED_LIBRARY" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_link_options(mixture PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/mixture.map")
+  set_property(TARGET mixture APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/mixture.map)
+endif()
 set_target_properties(mixture PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${MIXTURE_SOVERSION}

@@ -84,6 +84,14 @@ else()
   add_library(vof SHARED $<TARGET_OBJECTS:vof_objects>)
 endif()
 add_library(vof::vof ALIAS vof)
+# Hidden visibility keeps our own symbols local; the version script also
+# keeps template instantiations from the standard library headers out of
+# the dynamic symbol table, so the ABI is exactly the C API.
+get_target_property(vof_type vof TYPE)
+if(vof_type STREQUAL "SHARED_LIBRARY" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_link_options(vof PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/vof.map")
+  set_property(TARGET vof APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/vof.map)
+endif()
 set_target_properties(vof PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${VOF_SOVERSION}

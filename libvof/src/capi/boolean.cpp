@@ -1,9 +1,7 @@
 // C API of general polygon clipping (Greiner & Hormann with Kim & Kim's
 // degenerate cases), Sect. 5.2 "Clipped Polygon Collection".
 #include <cstdint>
-#include <cstring>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "capi/guard.hpp"
@@ -16,11 +14,9 @@ namespace capi = vof::capi;
 
 namespace {
 
-// A C caller may pass any int as the operation; it is read as an integer, so
-// that an out-of-range value is never loaded as the C++ enumeration.
+// A C caller may pass any int as the operation (see capi::enum_value).
 vof::BooleanOp read_op(const vof_boolean_op& op) {
-  std::underlying_type_t<vof_boolean_op> value;
-  std::memcpy(&value, &op, sizeof value);
+  const auto value = capi::enum_value(op);
   switch (value) {
     case VOF_BOOLEAN_INTERSECTION:
     case VOF_BOOLEAN_UNION:

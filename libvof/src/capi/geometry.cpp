@@ -42,11 +42,13 @@ vof_status vof_orient2d(const double a[2], const double b[2], const double c[2],
 vof_status vof_polygon_area(int64_t n, const double* xy, vof_area_formula formula, double* area) {
   return capi::guard([&] {
     capi::require_pointer(area, "area");
-    if (formula != VOF_AREA_CROSS_PRODUCT && formula != VOF_AREA_REDUCED) {
-      throw Error(VOF_ERROR_INVALID_ARGUMENT, "argument 'formula' is not a vof_area_formula");
+    const auto chosen = capi::enum_value(formula);
+    if (chosen != VOF_AREA_CROSS_PRODUCT && chosen != VOF_AREA_REDUCED) {
+      throw Error(VOF_ERROR_INVALID_ARGUMENT,
+                  "argument 'formula' is " + std::to_string(chosen) + ", not a vof_area_formula");
     }
     capi::with_polygon(n, xy, "xy", [&](std::span<const Vec2> p) {
-      *area = formula == VOF_AREA_REDUCED ? vof::signed_area_reduced(p) : vof::signed_area(p);
+      *area = chosen == VOF_AREA_REDUCED ? vof::signed_area_reduced(p) : vof::signed_area(p);
     });
   });
 }

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "common/error.hpp"
@@ -38,6 +40,16 @@ vof_status guard(Body&& body) noexcept {
   } catch (...) {
     return handle_exception();
   }
+}
+
+/// The integer a C caller passed for an enumeration, read without loading it
+/// as the C++ enumeration type: a value outside the enumerators (any int is
+/// possible from C) would make that load undefined behaviour.
+template <class Enum>
+std::underlying_type_t<Enum> enum_value(const Enum& value) noexcept {
+  std::underlying_type_t<Enum> raw;
+  std::memcpy(&raw, &value, sizeof raw);
+  return raw;
 }
 
 /// Throws VOF_ERROR_NULL_POINTER naming the argument if p is NULL.

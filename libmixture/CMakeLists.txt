@@ -1,9 +1,10 @@
 # libmixture: three-scale mixture rules and constitutive models (Sect. 3-4 of
 # the reference paper). A CMake project of its own: `cmake -S libmixture -B b`.
-# This release is the skeleton of the C API (status codes, messages,
-# versions); the models arrive in the next minor version.
+# This release adds the mixture rules of the homogeneous equilibrium model
+# (Sect. 3.3) and the effective stress principle (Sect. 4); the constitutive
+# models arrive in a later minor version.
 cmake_minimum_required(VERSION 3.25)
-project(mixture VERSION 0.1.0 DESCRIPTION "Three-scale mixture rules and constitutive models for geomaterials"
+project(mixture VERSION 0.2.0 DESCRIPTION "Three-scale mixture rules and constitutive models for geomaterials"
         LANGUAGES C CXX)
 
 set(MIXTURE_SOVERSION 0)
@@ -13,7 +14,20 @@ include(GenerateExportHeader)
 include(CMakePackageConfigHelpers)
 
 add_library(mixture_objects OBJECT
-  src/capi/status.cpp)
+  src/capi/status.cpp
+  src/capi/guard.cpp
+  src/capi/moduli.cpp
+  src/capi/averages.cpp
+  src/capi/evolution.cpp
+  src/capi/effective_stress.cpp
+  src/common/validate.cpp
+  src/rules/reuss.cpp
+  src/rules/gassmann.cpp
+  src/rules/averages.cpp
+  src/rules/volume_fraction.cpp
+  src/rules/porosity.cpp
+  src/rules/compression.cpp
+  src/rules/effective_stress.cpp)
 target_compile_features(mixture_objects PUBLIC cxx_std_20)
 set_target_properties(mixture_objects PROPERTIES
   CXX_EXTENSIONS OFF
@@ -67,13 +81,17 @@ install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/include/mixture/mixture_version.h
   ${CMAKE_CURRENT_BINARY_DIR}/include/mixture/mixture_export.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mixture)
+# The Fortran module ships as source: .mod files are compiler-specific, so the
+# caller compiles mixture.f90 with its own compiler.
+install(FILES fortran/mixture.f90 DESTINATION ${CMAKE_INSTALL_DATADIR}/mixture/fortran)
 install(FILES CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 set(MIXTURE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mixture)
 install(EXPORT mixtureTargets NAMESPACE mixture:: DESTINATION ${MIXTURE_CMAKE_DIR})
 configure_package_config_file(cmake/mixtureConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/mixtureConfig.cmake
-  INSTALL_DESTINATION ${MIXTURE_CMAKE_DIR})
+  INSTALL_DESTINATION ${MIXTURE_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_DATADIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mixtureConfigVersion.cmake
   VERSION ${PROJECT_VERSION}
   COMPATIBILITY SameMajorVersion)

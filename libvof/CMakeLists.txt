@@ -43,6 +43,11 @@ add_library(vof_objects OBJECT
   src/capi/reconstruct.cpp
   src/reconstruct/line_constant.cpp
   # --- end interface positioning ---
+  # --- Youngs reconstruction ---
+  src/capi/youngs.cpp
+  src/reconstruct/youngs_cartesian.cpp
+  src/reconstruct/youngs_mesh.cpp
+  # --- end Youngs reconstruction ---
   # --- mesh topology ---
   src/capi/mesh.cpp
   src/topology/mesh.cpp

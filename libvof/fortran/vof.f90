@@ -241,6 +241,25 @@ module vof
       integer(c_int) :: status
     end function
 
+    ! ---- interface reconstruction, Youngs' method (Sect. 5.3)
+    function vof_reconstruct_youngs_cartesian(nx, ny, dx, dy, origin, fractions, normals, line_constants, &
+        segments, side_fractions) bind(C, name="vof_reconstruct_youngs_cartesian") result(status)
+      import :: c_int, c_int64_t, c_double
+      integer(c_int64_t), value :: nx, ny
+      real(c_double), value :: dx, dy
+      real(c_double), intent(in) :: origin(2), fractions(*)
+      real(c_double), intent(out) :: normals(*), line_constants(*), segments(*), side_fractions(*)
+      integer(c_int) :: status
+    end function
+    function vof_reconstruct_youngs(mesh, fractions, normals, line_constants, segments) &
+        bind(C, name="vof_reconstruct_youngs") result(status)
+      import :: c_int, c_double, c_ptr
+      type(c_ptr), value :: mesh
+      real(c_double), intent(in) :: fractions(*)
+      real(c_double), intent(out) :: normals(*), line_constants(*), segments(*)
+      integer(c_int) :: status
+    end function
+
     ! ---- mesh topology, Alg. 3 and Alg. 4
     function vof_mesh_create(n_nodes, node_xy, n_elements, n_owned_elements, element_offsets, &
         element_nodes, index_base, mesh) bind(C, name="vof_mesh_create") result(status)

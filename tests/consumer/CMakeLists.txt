@@ -15,9 +15,9 @@ set_target_properties(c_consumer PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
 target_compile_options(c_consumer PRIVATE -std=c99 -Wall -Wextra -pedantic -Werror)
 add_test(NAME c_consumer COMMAND c_consumer)
 
-# A Fortran 2008 program using the installed module source.
-add_executable(fortran_consumer ${VOF_FORTRAN_MODULE_SOURCE} fortran_consumer.f90)
-target_link_libraries(fortran_consumer PRIVATE vof::vof)
+# A Fortran 2008 program using the installed module sources.
+add_executable(fortran_consumer ${VOF_FORTRAN_MODULE_SOURCE} ${MIXTURE_FORTRAN_MODULE_SOURCE} fortran_consumer.f90)
+target_link_libraries(fortran_consumer PRIVATE vof::vof mixture::mixture)
 target_compile_options(fortran_consumer PRIVATE -std=f2008 -Wall -Werror)
 add_test(NAME fortran_consumer COMMAND fortran_consumer)
 

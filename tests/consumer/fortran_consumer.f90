@@ -3,6 +3,7 @@
 program fortran_consumer
   use, intrinsic :: iso_c_binding
   use vof
+  use mixture, only: mixture_reuss_bulk_modulus, MIXTURE_SUCCESS
   implicit none
   integer :: checks = 0, failures = 0
   real(c_double) :: square(8) = [0d0, 0d0, 2d0, 0d0, 2d0, 2d0, 0d0, 2d0]
@@ -15,6 +16,7 @@ program fortran_consumer
   integer(c_int64_t) :: adjacent(8), node_offsets(7), node_elements(8)
   integer(c_int64_t) :: n_nodes, n_elements, n_owned, n_conn, n_boundary
   type(c_ptr) :: mesh = c_null_ptr
+  real(c_double) :: bulk_modulus
   real(c_double), target :: circle(3) = [1d0, 0.5d0, 0.3d0]
   real(c_double) :: exact(2), implicit(2), estimate
   real(c_double), parameter :: pi = 4 * atan(1d0)
@@ -47,6 +49,11 @@ program fortran_consumer
              == VOF_SUCCESS, "implicit fractions with a Fortran callback")
   call check(maxval(abs(implicit - exact)) < 1d-6 .and. estimate < 1d-6, "implicit matches exact")
   call check(vof_mesh_destroy(mesh) == VOF_SUCCESS .and. .not. c_associated(mesh), "mesh destroy")
+
+  ! libmixture: Reuss average of water (2.2 GPa) and quartz (36 GPa), eq. (39)
+  call check(mixture_reuss_bulk_modulus(2_c_int32_t, [0.4d0, 0.6d0], [2.2d9, 36d9], bulk_modulus) &
+             == MIXTURE_SUCCESS, "Reuss bulk modulus")
+  call check(abs(bulk_modulus - 1d0 / (0.4d0 / 2.2d9 + 0.6d0 / 36d9)) < 1d-6 * bulk_modulus, "Reuss value")
 
   print '(i0, " passed, ", i0, " failed")', checks - failures, failures
   if (failures /= 0) error stop 1

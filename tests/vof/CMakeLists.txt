@@ -1,10 +1,12 @@
 # GoogleTest suites of libvof. Each links the internal object library so it can
-# test C++ internals as well as the C API.
+# test C++ internals as well as the C API. Labels "unit;vof": the directory
+# label adds "vof", as gtest_discover_tests flattens a list-valued LABELS.
+set_property(DIRECTORY PROPERTY LABELS vof)
 function(vof_unit_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE vof_objects GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${VOF_INTERNAL_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;vof")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
 endfunction()
 
 vof_unit_test(capi_status_test)
@@ -26,6 +28,9 @@ target_compile_options(polygon_boolean_oracle_test PRIVATE -fno-sanitize=vptr)
 # --- interface positioning ---
 vof_unit_test(line_constant_test)
 # --- end interface positioning ---
+# --- Youngs reconstruction ---
+vof_unit_test(youngs_test)
+# --- end Youngs reconstruction ---
 # --- mesh topology ---
 vof_unit_test(topology_test)
 target_compile_definitions(topology_test PRIVATE VOF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

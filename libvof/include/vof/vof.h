@@ -468,6 +468,81 @@ VOF_API vof_status vof_mesh_ghost_polygon(const vof_mesh *mesh, int64_t ghost,
                                           int64_t *n_vertices);
 
 /* ------------------------------------------------------------------------ */
+/* Interface reconstruction, Youngs' method (Sect. 5.3)                       */
+/* ------------------------------------------------------------------------ */
+/*
+ * Output per element e (arrays sized by the number of elements):
+ *   normals[2e], normals[2e+1]   unit normal n of eq. (62), pointing out of
+ *                                the material (n = -m / |m|, m = grad f);
+ *                                where the estimated m is exactly zero it is
+ *                                taken as m = (0, -1), i.e. n = (0, 1)
+ *   line_constants[e]            d of eq. (62) in global coordinates: the
+ *                                material is n . x <= d
+ *   segments[4e .. 4e+3]         the interface segment {x0, y0, x1, y1} on
+ *                                the line n . x = d, ends on the element
+ *                                boundary, material to the right of the
+ *                                direction from (x0, y0) to (x1, y1)
+ * Elements that are not mixed (f == 0 or f == 1) get n = (0, 0), d = 0 and a
+ * zero-length segment at the element's first node. Every pointer is
+ * required; on failure no output is written.
+ */
+
+/**
+ * @brief Youngs' method exactly as in the paper on a Cartesian block of
+ * nx x ny rectangles of size dx x dy: the stencil (63) over the eight
+ * neighbours, the angle alpha of eq. (64) with the 3 x 3 block reflected into
+ * 0 <= alpha <= pi/2, the case logic of Fig. 5 and the side fractions of
+ * Alg. 5 (with the corrected Case IV). Missing neighbours at the block
+ * boundary are ghosts carrying the zero-gradient value of the real element
+ * they mirror (a corner ghost takes the value of the edge neighbour it faces;
+ * the diagonal ghost beyond a block corner mirrors across both boundaries and
+ * takes the value of the element itself). This differs from the paper, which
+ * copies the element's own value into every ghost.
+ * For dx != dy, Alg. 5 is applied in the element scaled to the unit square,
+ * where tan(alpha) carries the factor dx/dy of the remark after eq. (64);
+ * the material area behind the returned line is f dx dy.
+ * @param[in] nx, ny >= 1 (VOF_ERROR_INVALID_ARGUMENT)
+ * @param[in] dx, dy > 0 and finite (VOF_ERROR_INVALID_ARGUMENT,
+ *            VOF_ERROR_NOT_FINITE)
+ * @param[in] origin lower-left corner of the block
+ * @param[in] fractions nx*ny volume fractions in [0, 1], row by row from the
+ *            bottom-left (element i + nx j, 0-based); the message of
+ *            VOF_ERROR_INVALID_ARGUMENT / VOF_ERROR_NOT_FINITE names the
+ *            first offending entry and its (i, j)
+ * @param[out] side_fractions 4 per element: bottom, right, top, left (Fig. 4),
+ *             the fraction of each edge inside the material; all equal to f
+ *             for elements that are not mixed
+ */
+VOF_API vof_status vof_reconstruct_youngs_cartesian(
+    int64_t nx, int64_t ny, double dx, double dy, const double origin[2],
+    const double *fractions, double *normals, double *line_constants,
+    double *segments, double *side_fractions);
+
+/**
+ * @brief Youngs-type reconstruction on a general mesh (triangles, distorted
+ * quadrilaterals, polygons): the gradient m of f by least squares over the
+ * centroids of the vertex neighbours (edge and corner neighbours) and of the
+ * element's own boundary ghosts (mirrored centroid, zero gradient: value
+ * f_e), weighted by 1 / distance^2 -- exact for linear f, and equal to
+ * stencil (63) on a uniform Cartesian mesh away from the boundary -- then
+ * the line constant by exact volume matching (vof_line_constant). For a
+ * non-convex element the segment runs from the first to the last crossing of
+ * the element boundary along the line. Halo elements are reconstructed from
+ * the neighbours the mesh holds for them, a VOF_HALO_FRONTIER edge counting
+ * like a boundary edge.
+ * @param[in] fractions one per element (owned and halo), in [0, 1]; errors
+ *            as for vof_reconstruct_youngs_cartesian, naming the element
+ *            in the mesh's index base
+ * @return VOF_ERROR_DEGENERATE_GEOMETRY (naming the element) if the
+ *         neighbour centroids of a mixed element do not span the plane
+ */
+VOF_API vof_status vof_reconstruct_youngs(const vof_mesh *mesh,
+                                          const double *fractions,
+                                          double *normals,
+                                          double *line_constants,
+                                          double *segments);
+
+/* ------------------------------------------------------------------------ */
 /* Initial volume fractions of material regions, eq. (68)                     */
 /* ------------------------------------------------------------------------ */
 /*

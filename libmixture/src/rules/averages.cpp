@@ -3,23 +3,29 @@
 #include "common/validate.hpp"
 
 namespace mixture {
+namespace {
+
+// sum_k f^k q^k: the volume average of a per-material scalar.
+double volume_weighted_sum(std::span<const double> fractions, std::span<const double> values) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < fractions.size(); ++k) sum += fractions[k] * values[k];
+  return sum;
+}
+
+}  // namespace
 
 double mixture_pressure(std::span<const double> fractions, std::span<const double> pressures) {
   require_fractions(fractions, "fractions");
   require_same_count(fractions.size(), pressures.size(), "pressures");
   require_finite(pressures, "pressures");
-  double p = 0.0;
-  for (std::size_t k = 0; k < fractions.size(); ++k) p += fractions[k] * pressures[k];  // eq. (37)
-  return p;
+  return volume_weighted_sum(fractions, pressures);  // eq. (37)
 }
 
 double mixture_density(std::span<const double> fractions, std::span<const double> densities) {
   require_fractions(fractions, "fractions");
   require_same_count(fractions.size(), densities.size(), "densities");
   require_moduli_or_void(densities, "densities");
-  double rho = 0.0;
-  for (std::size_t k = 0; k < fractions.size(); ++k) rho += fractions[k] * densities[k];  // eq. (38)
-  return rho;
+  return volume_weighted_sum(fractions, densities);  // eq. (38)
 }
 
 StressVector mixture_extra_stress(std::span<const double> fractions, std::span<const double> stresses) {

@@ -45,9 +45,12 @@ struct Dual {
     v *= b.v;
     return *this;
   }
+  // Values are computed exactly as in double arithmetic (v / b.v, not
+  // v * (1 / b.v)): the residual assembled with the Jacobian is the one
+  // assembled alone.
   Dual& operator/=(const Dual& b) {
+    v /= b.v;
     const double inv = 1.0 / b.v;
-    v *= inv;
     for (int i = 0; i < dual_size; ++i) d[i] = (d[i] - v * b.d[i]) * inv;
     return *this;
   }
@@ -69,7 +72,11 @@ inline Dual operator*(Dual a, double s) {
   return a;
 }
 inline Dual operator*(double s, Dual a) { return std::move(a) * s; }
-inline Dual operator/(Dual a, double s) { return std::move(a) * (1.0 / s); }
+inline Dual operator/(Dual a, double s) {
+  a.v /= s;
+  for (double& x : a.d) x /= s;
+  return a;
+}
 inline Dual operator+(Dual a, double s) {
   a.v += s;
   return a;
@@ -80,6 +87,13 @@ inline Dual operator-(Dual a, double s) {
   return a;
 }
 inline Dual operator-(double s, const Dual& a) { return -a + s; }
+/// The reciprocal s / b, with derivative -s / b^2 db.
+inline Dual operator/(double s, const Dual& b) {
+  Dual r(s / b.v);
+  const double slope = -r.v / b.v;
+  for (int i = 0; i < dual_size; ++i) r.d[i] = slope * b.d[i];
+  return r;
+}
 
 /// atan with its derivative 1 / (1 + x^2).
 inline Dual atan(const Dual& x) {

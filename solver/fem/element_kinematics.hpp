@@ -91,9 +91,10 @@ BasicElementQuadrature<T> basic_element_quadrature(Geometry geometry, int n_node
       q.inverted = true;
       continue;
     }
+    const T inverse_det = 1.0 / det;
     for (int a = 0; a < n_nodes; ++a) {
-      qp.grad[a][0] = (j22 * dxi[a] - j12 * deta[a]) / det;
-      qp.grad[a][1] = (j11 * deta[a] - j21 * dxi[a]) / det;
+      qp.grad[a][0] = (j22 * dxi[a] - j12 * deta[a]) * inverse_det;
+      qp.grad[a][1] = (j11 * deta[a] - j21 * dxi[a]) * inverse_det;
     }
     qp.volume = np.weight * det;
     if (geometry == Geometry::axisymmetric) {

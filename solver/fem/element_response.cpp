@@ -24,8 +24,6 @@
 namespace mmale::fem {
 namespace {
 
-constexpr std::array<double, 4> identity{1.0, 1.0, 1.0, 0.0};
-
 /// The number `value` as a function of the element's velocity dof `j`
 /// with slope d value / d v_j (a plain double when no derivative is wanted).
 template <class T>
@@ -106,10 +104,12 @@ ElementResponse kernel(const LagrangianCore::Data& data, int e, const std::array
   // coordinates), replaces the volumetric part of d at every point, so
   // that the element's volume change is what every material sees and a
   // rigid motion leaves every stress exactly rotated.
+  std::array<BasicDeformationRate<T>, max_quadrature_points> rates;
   T divergence = 0.0;
   for (int g = 0; g < mid.n_points; ++g) {
-    const auto b = basic_strain_displacement<T>(geometry, n, mid.points[g]);
-    for (int j = 0; j < 2 * n; ++j) divergence += (b[0][j] + b[1][j] + b[2][j]) * rate[j] * mid.points[g].volume;
+    rates[g] = basic_deformation_rate<T>(
+        basic_velocity_gradient<T>(geometry, n, mid.points[g], std::span<const T>(rate.data(), 2 * n)));
+    divergence += (rates[g].d[0] + rates[g].d[1] + rates[g].d[2]) * mid.points[g].volume;
   }
   const T theta_bar = divergence / mid.volume;
 
@@ -122,8 +122,7 @@ ElementResponse kernel(const LagrangianCore::Data& data, int e, const std::array
   std::array<T, 4> node_mass{};
   T p_model = 0.0;
   for (int g = 0; g < end.n_points; ++g) {
-    auto rate_g = basic_deformation_rate<T>(
-        basic_velocity_gradient<T>(geometry, n, mid.points[g], std::span<const T>(rate.data(), 2 * n)));
+    auto& rate_g = rates[g];
     const T shift = (theta_bar - (rate_g.d[0] + rate_g.d[1] + rate_g.d[2])) / 3.0;
     for (int c = 0; c < 3; ++c) rate_g.d[c] += shift;
     // The midpoint rule rotates by the Cayley transform of W dt (Hughes &
@@ -145,13 +144,25 @@ ElementResponse kernel(const LagrangianCore::Data& data, int e, const std::array
     }
     const std::array<T, 4> sigma = linearized_stress<T>(response, rate_g.d, w, dt);
     const T p_g = -(sigma[0] + sigma[1] + sigma[2]) / 3.0;
+    // B^T s dV written out (B as in basic_strain_displacement).
     const auto& qe = end.points[g];
-    const auto b = basic_strain_displacement<T>(geometry, n, qe);
-    for (int j = 0; j < 2 * n; ++j) {
-      T sum = 0.0;
-      for (int i = 0; i < 4; ++i) sum += b[i][j] * (sigma[i] + (p_g - p) * identity[i]);
-      f_int[j] += sum * qe.volume;
-      divergence_end[j] += value_of((b[0][j] + b[1][j] + b[2][j]) * qe.volume);
+    const T pressure_jump = p_g - p;  // the model pressure replaced by the unknown p
+    const T sxx = (sigma[0] + pressure_jump) * qe.volume, syy = (sigma[1] + pressure_jump) * qe.volume;
+    const T szz = (sigma[2] + pressure_jump) * qe.volume, sxy = sigma[3] * qe.volume;
+    const bool axi = geometry == Geometry::axisymmetric;
+    for (int a = 0; a < n; ++a) {
+      const T& gx = qe.grad[a][0];
+      const T& gy = qe.grad[a][1];
+      f_int[2 * a] += gx * sxx + gy * sxy;
+      f_int[2 * a + 1] += gy * syy + gx * sxy;
+      double hoop = 0.0;
+      if (axi) {
+        const T n_over_r = qe.shape[a] / qe.radius;
+        f_int[2 * a] += n_over_r * szz;
+        hoop = value_of(n_over_r);
+      }
+      divergence_end[2 * a] += (value_of(gx) + hoop) * value_of(qe.volume);
+      divergence_end[2 * a + 1] += value_of(gy) * value_of(qe.volume);
     }
     p_model += p_g * qe.volume;
     // Lumped mass: the conserved element mass spread by int N_a dV / V.

@@ -89,8 +89,8 @@ double peak_memory_mib() {
 
 struct Row {
   std::int64_t elements = 0;
-  int steps = 0, iterations = 0;
-  double setup = 0.0, total = 0.0, assembly = 0.0, solve = 0.0, memory = 0.0;
+  int steps = 0, iterations = 0, jacobians = 0;
+  double setup = 0.0, total = 0.0, assembly = 0.0, jacobian = 0.0, solve = 0.0, memory = 0.0;
   RemapTimings remap;  // summed over the steps
 };
 
@@ -113,6 +113,8 @@ Row run(std::int64_t per_side, int steps, bool remap, FillOrdering ordering) {
     }
     row.iterations += r.newton_iterations;
     row.assembly += r.assembly_seconds;
+    row.jacobians += r.jacobian_assemblies;
+    row.jacobian += r.jacobian_seconds;
     row.solve += r.solve_seconds;
     const RemapTimings& t = r.remap_timings;
     row.remap.quality += t.quality;
@@ -165,8 +167,9 @@ int main(int argc, char** argv) {
   }
   std::printf("quasi-static von Mises block%s, %d steps (0.1 %% oedometric compression each), times in ms\n",
               remap ? " with an inclusion, a remap after every step" : "", steps);
-  std::printf("%9s %6s %6s %10s %10s %12s %10s %10s %10s %9s %10s\n", "elements", "steps", "Newton", "setup",
-              "per step", "per Newton", "assembly", "solve", "rest", "exponent", "peak MiB");
+  std::printf("%9s %6s %6s %10s %10s %12s %10s %10s %10s %9s %10s %10s %13s\n", "elements", "steps", "Newton",
+              "setup", "per step", "per Newton", "assembly", "solve", "rest", "exponent", "peak MiB", "Jacobians",
+              "per Jacobian");
   double previous_elements = 0.0, previous_per_iteration = 0.0;
   for (std::int64_t n : sizes) {
     const auto per_side = std::max<std::int64_t>(1, std::llround(std::sqrt(static_cast<double>(n))));
@@ -181,14 +184,16 @@ int main(int argc, char** argv) {
                     std::log(per_iteration / previous_per_iteration) / std::log(r.elements / previous_elements));
       exponent = text;
     }
-    std::printf("%9lld %6d %6d %10.1f %10.1f %12.1f %10.1f %10.1f %10.1f %9s %10.1f\n",
+    std::printf("%9lld %6d %6d %10.1f %10.1f %12.1f %10.1f %10.1f %10.1f %9s %10.1f %10d %13.1f\n",
                 static_cast<long long>(r.elements), r.steps, r.iterations, 1e3 * r.setup, 1e3 * r.total / r.steps,
-                per_iteration, 1e3 * r.assembly / it, 1e3 * r.solve / it, 1e3 * rest / it, exponent.c_str(), r.memory);
+                per_iteration, 1e3 * r.assembly / it, 1e3 * r.solve / it, 1e3 * rest / it, exponent.c_str(), r.memory,
+                r.jacobians, r.jacobians > 0 ? 1e3 * r.jacobian / r.jacobians : 0.0);
     if (remap) print_remap_split(r);
     std::fflush(stdout);
     previous_elements = static_cast<double>(r.elements);
     previous_per_iteration = per_iteration;
   }
-  std::printf("assembly, solve and rest are per Newton iteration (assembly includes the constitutive updates)\n");
+  std::printf("assembly, solve and rest are per Newton iteration (assembly includes the constitutive updates and\n"
+              "the predictor's linearization); per Jacobian: one assembly of the residual with the consistent Jacobian\n");
   return 0;
 }

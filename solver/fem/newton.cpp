@@ -6,7 +6,10 @@
 // p_{n+1}; each iteration solves J delta = -R with the consistent Jacobian.
 // Start: the prescribed velocities of t_{n+1}, the free ones of t_n. If a
 // prescribed velocity jumps, the predictor (predictor.cpp) is the first
-// iteration when it lowers the residual below that start's.
+// iteration when it lowers the residual below that start's. Trials are
+// judged on their residual alone; the Jacobian is assembled only at an
+// iterate Newton goes on from (not at the converged one, nor at rejected
+// line-search trials).
 //
 // Norms in force units: the momentum residual of the free dofs, and each
 // element's pressure residual R_p,e weighted by w_e = |int B^T m dV| on x_n
@@ -132,10 +135,17 @@ StepReport LagrangianCore::step(double dt) {
   const TimeControls& tc = d.problem.time;
   const double t_np1 = d.state.time + dt;
   d.update_activity();  // the remap may have filled or emptied elements
+  const auto count = [&](clock::time_point start, bool jacobian) {
+    const double seconds = std::chrono::duration<double>(clock::now() - start).count();
+    report.assembly_seconds += seconds;
+    if (!jacobian) return;
+    ++report.jacobian_assemblies;
+    report.jacobian_seconds += seconds;
+  };
   auto evaluate = [&](Trial& tr, bool jacobian) {
     const auto start = clock::now();
     d.evaluate(tr, dt, t_np1, jacobian);
-    report.assembly_seconds += std::chrono::duration<double>(clock::now() - start).count();
+    count(start, jacobian);
   };
   // Pressure weights w_e = |int B^T m dV| on x_n.
   std::vector<double> weight(d.n_elements, 0.0);
@@ -237,6 +247,14 @@ StepReport LagrangianCore::step(double dt) {
     report.residual_norm = norms.total() / ref;
     return false;
   };
+  // The Jacobian at the iterate Newton goes on from; a failure there ends the step.
+  const auto linearize_iterate = [&](int iteration) {
+    evaluate(trial, true);
+    if (trial.ok) return true;
+    report.newton_iterations = iteration;
+    report.message = "Newton iteration " + std::to_string(iteration) + ": Jacobian: " + trial.message;
+    return false;
+  };
   // The predictor is the first iteration if it lowers the residual below
   // the plain start's; else Newton starts from the plain start.
   int first_iteration = 1;
@@ -245,7 +263,7 @@ StepReport LagrangianCore::step(double dt) {
     std::optional<Trial> predicted;
     const auto assembly_start = clock::now();
     const bool linearized = d.prediction_system(dt, t_np1, jump, rest, rhs);
-    report.assembly_seconds += std::chrono::duration<double>(clock::now() - assembly_start).count();
+    count(assembly_start, true);
     if (linearized) {
       const auto solve_start = clock::now();
       std::string message;
@@ -253,16 +271,15 @@ StepReport LagrangianCore::step(double dt) {
       report.solve_seconds += std::chrono::duration<double>(clock::now() - solve_start).count();
       if (solved) {
         predicted = d.predicted_trial(rest, delta, t_np1);
-        evaluate(*predicted, true);
+        evaluate(*predicted, false);
       }
     }
     const Norms predicted_norms = predicted && predicted->ok ? residual_norms(*predicted, d.n_free, weight) : Norms{};
     if (predicted && predicted->ok && merit(predicted_norms) <= (1.0 - 2.0 * armijo) * merit(norms)) {
       if (conclude(*predicted, predicted_norms, delta, 1.0, 1)) return report;
       first_iteration = 2;
-    } else {
-      evaluate(trial, true);  // the plain start's Jacobian
     }
+    if (!linearize_iterate(first_iteration - 1)) return report;  // at the predicted iterate or the plain start
   }
   for (int iteration = first_iteration; iteration <= tc.max_newton_iterations; ++iteration) {
     for (int i = 0; i < n_unknowns; ++i) rhs[i] = -trial.unknown_residual[i];
@@ -277,7 +294,7 @@ StepReport LagrangianCore::step(double dt) {
     }
     // The full Newton step first.
     Trial next = apply(trial, delta, 1.0);
-    evaluate(next, true);
+    evaluate(next, false);
     Norms next_norms = next.ok ? residual_norms(next, d.n_free, weight) : Norms{};
     const double reference_merit = anchor ? merit(anchor->norms) : merit(norms);
     double alpha = 1.0;
@@ -325,12 +342,11 @@ StepReport LagrangianCore::step(double dt) {
         report.message = "Newton iteration " + std::to_string(iteration) + ": line search: " + failure;
         return report;
       }
-      evaluate(next, true);  // the stiffness at the accepted point
-      leave_anchor = true;   // after the corrections below: direction may be the anchor's
+      leave_anchor = true;  // after the corrections below: direction may be the anchor's
     }
     const bool finished = conclude(next, next_norms, *direction, alpha, iteration);
     if (leave_anchor) anchor.reset();
-    if (finished) return report;
+    if (finished || !linearize_iterate(iteration)) return report;
   }
   report.newton_iterations = tc.max_newton_iterations;
   report.message = "Newton did not converge in " + std::to_string(tc.max_newton_iterations) +

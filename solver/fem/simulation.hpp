@@ -41,6 +41,8 @@ struct StepReport {
   std::string message;          ///< why it failed ("" on success)
   double assembly_seconds = 0.0;  ///< assembly + constitutive updates
   double solve_seconds = 0.0;     ///< sparse factorization and solves
+  int jacobian_assemblies = 0;    ///< assemblies of the residual with the consistent Jacobian
+  double jacobian_seconds = 0.0;  ///< their share of assembly_seconds
   std::vector<NewtonIteration> iterations;
   /// After a converged step: one line on the remap that followed it (Alg. 1,
   /// lines 18-27; "" if none was due or no node moved).

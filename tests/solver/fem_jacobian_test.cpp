@@ -7,7 +7,8 @@
 // hypoplastic sand under shear (a numerical tangent, incremental
 // non-linearity), a multi-material element of sand, water and void (the
 // volume partition of eq. 42 and its fraction derivative), von Mises in
-// axisymmetry (hoop terms, plastic tangent) and triangles.
+// axisymmetry (hoop terms, plastic tangent) and triangles; and the residual
+// assembled with the Jacobian is the one assembled alone.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,6 +46,11 @@ Comparison compare_with_differences(LagrangianCore& core, double dt, std::vector
   std::vector<double> residual, jacobian;
   std::string message;
   EXPECT_TRUE(core.linearization(dt, unknowns, residual, &jacobian, message)) << message;
+  // Newton judges a trial on the residual alone and assembles the Jacobian
+  // afterwards: both evaluations must give the same residual, bit for bit.
+  std::vector<double> residual_alone;
+  EXPECT_TRUE(core.linearization(dt, unknowns, residual_alone, nullptr, message)) << message;
+  EXPECT_EQ(residual_alone, residual);
   const std::size_t n = unknowns.size(), n_velocities = n - n_pressures;
   Comparison c;
   for (double v : jacobian) c.scale = std::max(c.scale, std::abs(v));

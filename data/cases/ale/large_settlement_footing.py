@@ -39,6 +39,8 @@ def at(curve, d):
     for (d0, q0, _), (d1, q1, _) in zip(curve, curve[1:]):
         if d0 <= d <= d1:
             return q0 + (q1 - q0) * (d - d0) / (d1 - d0)
+    if curve and abs(d - curve[-1][0]) <= 1e-9:  # the end point, up to the round-off of the settlement
+        return curve[-1][1]
     return float("nan")
 
 

@@ -29,6 +29,7 @@ mixture_unit_test(saturated_granular_test)
 mixture_unit_test(element_mixture_test)
 mixture_unit_test(element_step_test)
 mixture_unit_test(project_state_test)
+mixture_unit_test(inadmissible_state_test)
 # --- end material framework and simple models ---
 #
 # --- hypoplasticity ---

@@ -29,15 +29,16 @@ class DruckerPrager final : public IsotropicPlasticSolid {
   void integrate(const StepInput& step, const Tensor4& stress_n, std::span<const double> state_n,
                  Tensor4& stress_np1, std::span<double> state_np1, Tangent* tangent) const override {
     const double g = elasticity_.shear, k = elasticity_.bulk;
+    const double alpha_n = start_plastic_strain(state_n);
     const ConeReturn r = return_map(elastic_step(stress_n, step, tangent));
     stress_np1 = r.stress;
     if (r.phi_trial <= 0.0) {  // elastic step
-      state_np1[0] = state_n[0];
+      state_np1[0] = alpha_n;
       return;
     }
     // Plastic strain of the step, C^-1 : (sigma_trial - sigma_np1).
     const Tensor4 plastic = (1.0 / (2.0 * g)) * (r.s_trial - r.s) + ((r.p_trial - r.p) / (3.0 * k)) * identity_tensor;
-    state_np1[0] = state_n[0] + std::sqrt(2.0 / 3.0) * norm(plastic);
+    state_np1[0] = alpha_n + std::sqrt(2.0 / 3.0) * norm(plastic);
     if (tangent == nullptr) return;
     Tangent d{};
     if (!r.apex) {

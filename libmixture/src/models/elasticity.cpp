@@ -1,5 +1,8 @@
 #include "models/elasticity.hpp"
 
+#include <string>
+
+#include "common/error.hpp"
 #include "models/tensor.hpp"
 
 namespace mixture {
@@ -27,6 +30,14 @@ std::optional<Tangent> IsotropicSolid::predictor_compliance() const {
     for (int j = 0; j < 3; ++j) c[i][j] = off + (i == j ? 0.5 / elasticity_.shear : 0.0);
   c[3][3] = 1.0 / elasticity_.shear;
   return c;
+}
+
+double IsotropicPlasticSolid::start_plastic_strain(std::span<const double> state_n) const {
+  if (!(state_n[0] >= 0.0)) {
+    throw Error(MIXTURE_ERROR_INVALID_ARGUMENT, std::string(name()) + ": state 'equivalent_plastic_strain' is " +
+                                                    std::to_string(state_n[0]) + ", must be >= 0");
+  }
+  return state_n[0];
 }
 
 }  // namespace mixture

@@ -70,6 +70,9 @@ class IsotropicPlasticSolid : public IsotropicSolid {
   static void project_plastic_strain(std::span<double> state) {
     if (state[0] < 0.0) state[0] = 0.0;
   }
+  /// The equivalent plastic strain of the state a step starts from; throws
+  /// MIXTURE_ERROR_INVALID_ARGUMENT, naming the model, if it is negative.
+  double start_plastic_strain(std::span<const double> state_n) const;
 
  private:
   static constexpr std::array<StateSpec, 1> states_{StateSpec{"equivalent_plastic_strain", "1", 1}};

@@ -25,7 +25,9 @@
 // stress is set to the isotropic state -p_min I and held there for the rest
 // of the step (T° = 0), while e and delta keep evolving with D. A substep of
 // size minimum_substep that is admissible but too inaccurate fails with
-// MIXTURE_ERROR_NOT_CONVERGED.
+// MIXTURE_ERROR_NOT_CONVERGED, and so does a step that leads to states where
+// the model is not defined at all (void ratio <= 0, non-finite rates):
+// these are not a loss of contact.
 #pragma once
 
 #include <vector>

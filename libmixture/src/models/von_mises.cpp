@@ -26,7 +26,7 @@ class VonMises final : public IsotropicPlasticSolid {
   void integrate(const StepInput& step, const Tensor4& stress_n, std::span<const double> state_n,
                  Tensor4& stress_np1, std::span<double> state_np1, Tangent* tangent) const override {
     const double g = elasticity_.shear, k = elasticity_.bulk;
-    const double alpha_n = state_n[0];
+    const double alpha_n = start_plastic_strain(state_n);
     const Tensor4 trial = elastic_step(stress_n, step, tangent);
     const Tensor4 s_trial = deviator(trial);
     const double q_trial = std::sqrt(1.5) * norm(s_trial);  // von Mises equivalent stress

@@ -42,6 +42,11 @@
 #include "fem/error.hpp"
 
 namespace mmale::fem {
+namespace {
+
+constexpr double largest_force = 1e150;  // sqrt(DBL_MAX) ~ 1.3e154, with room for sums
+
+}  // namespace
 
 std::array<double, 8> LagrangianCore::Data::element_xy(int e, const std::vector<double>& node_xy) const {
   std::array<double, 8> xe{};
@@ -233,6 +238,15 @@ void LagrangianCore::Data::evaluate(Trial& tr, double dt, double t_np1, bool ass
                    " (a load or a material response overflowed)";
       return;
     }
+  // The force norms and Newton's merit are formed from squares: beyond
+  // largest_force they overflow, and every convergence test would pass
+  // (inf <= inf).
+  if (!(tr.force_scale <= largest_force)) {
+    tr.ok = false;
+    tr.message = "the forces at t = " + std::to_string(t_np1) +
+                 " exceed 1e150 (N/m; N in axisymmetry): a load, a body force or a material response out of range "
+                 "(units?)";
+  }
 }
 
 bool LagrangianCore::Data::commit(Trial& tr, double t_np1, std::string& message) {

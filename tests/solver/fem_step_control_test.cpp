@@ -87,6 +87,28 @@ TEST(LagrangianCoreStepControl, ConstitutiveFailureFailsTheStepAndNamesTheMateri
   EXPECT_TRUE(small.converged) << small.message;
 }
 
+// Forces whose squares overflow used to pass every convergence test
+// (inf <= inf): the step was committed without iterating, with zero
+// displacements. Now the step fails and says why.
+TEST(LagrangianCoreStepControl, OverflowingForcesFailTheStep) {
+  Problem traction = compressed_block(0.0);
+  traction.velocity_bcs.pop_back();  // the top is free, loaded by the pressure
+  traction.traction_bcs = {{"top", test::constant(1e155), std::nullopt}};
+  Problem gravity = compressed_block(0.0);
+  gravity.gravity = {0.0, -1e300};
+  for (const Problem& p : {traction, gravity}) {
+    Simulation sim(p);
+    const auto xy = sim.node_xy();
+    const auto elements = sim.element_fields();
+    const StepReport r = sim.step(1.0);
+    EXPECT_FALSE(r.converged);
+    EXPECT_TRUE(r.message.find("exceed 1e150") != std::string::npos ||
+                r.message.find("not finite") != std::string::npos)
+        << r.message;
+    expect_same_state(sim, xy, elements, 0.0);
+  }
+}
+
 TEST(LagrangianCoreStepControl, ReportsTimings) {
   Simulation sim(compressed_block(-1e-3));
   const StepReport r = sim.step(1.0);

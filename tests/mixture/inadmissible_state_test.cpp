@@ -2,8 +2,8 @@
 // returning a meaningless state as success: hypoplastic steps that compress
 // the void ratio below zero or start where the rates are not finite (these
 // are not the tension cut-off, which still applies in tension), and plastic
-// models given a negative equivalent plastic strain. Outputs stay untouched
-// on failure.
+// models given a negative equivalent plastic strain; and the work of a
+// hypoplastic step is bounded. Outputs stay untouched on failure.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -81,6 +81,17 @@ TEST(InadmissibleHypoplasticStep, ExtensionStillLosesContact) {
   EXPECT_DOUBLE_EQ(out.stress[0], out.stress[1]);
   EXPECT_LT(out.stress[0], 0.0);
   EXPECT_GT(out.stress[0], -1e3);
+}
+
+TEST(InadmissibleHypoplasticStep, WorkOfAStepIsBounded) {
+  // A tolerance no substep can meet used to hang the call (with the
+  // tangent, its substep plan grew without bound).
+  MaterialHandle m("hypoplastic", {{"density", 1600.0}, {"initial_void_ratio", 0.7},
+                                   {"integration_tolerance", 1e-300}, {"minimum_substep", 1e-300}});
+  ASSERT_EQ(m.status(), MIXTURE_SUCCESS) << mixture_last_error_message();
+  for (bool tangent : {false, true})
+    expect_refused(integrate(m, {-1e5, -1e5, -1e5, 0.0}, m.initial_state(), {-1e-3, 0.0, 0.0, 2e-4}, tangent),
+                   MIXTURE_ERROR_NOT_CONVERGED, "more than 100000 substeps");
 }
 
 TEST(InadmissiblePlasticState, NegativeEquivalentPlasticStrainIsRefused) {

@@ -12,6 +12,11 @@
 namespace mixture::hypoplastic {
 namespace {
 
+/// The work budget of one step: accepted plus rejected substeps. Typical
+/// steps take 1-50; the budget bounds the time of a step (and of its
+/// tangent's replays) whatever the tolerance and minimum substep.
+constexpr int maximum_substeps = 100000;
+
 /// Why a substep was not admissible: a stage crossed into tension or out of
 /// the domain of F (the tension cut-off applies), or reached a state where
 /// the rates are not defined at all: void ratio <= 0, non-finite values
@@ -150,6 +155,12 @@ State integrate_adaptive(const Constants& c, const State& start, const Tensor4& 
   State y3;
   Rate k4;
   while (s < 1.0) {
+    if (counts.accepted + counts.rejected >= maximum_substeps) {
+      std::ostringstream text;
+      text << "hypoplastic: the step needs more than " << maximum_substeps << " substeps (at s = " << s
+           << " of the step, substep " << h << "); reduce the step, or raise integration_tolerance or minimum_substep";
+      throw Error(MIXTURE_ERROR_NOT_CONVERGED, text.str());
+    }
     h = std::min(h, 1.0 - s);
     double error = std::numeric_limits<double>::infinity();
     const bool admissible =

@@ -27,7 +27,9 @@
 // size minimum_substep that is admissible but too inaccurate fails with
 // MIXTURE_ERROR_NOT_CONVERGED, and so does a step that leads to states where
 // the model is not defined at all (void ratio <= 0, non-finite rates):
-// these are not a loss of contact.
+// these are not a loss of contact. A step that needs more than 100000
+// substeps (accepted and rejected) fails the same way: the work of a step
+// is bounded whatever the tolerance.
 #pragma once
 
 #include <vector>

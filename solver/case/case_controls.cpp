@@ -58,8 +58,9 @@ void read_output_section(const std::optional<CaseTable>& output, Problem& proble
   for (const CaseTable& h : output->array_of_tables("history")) {
     HistorySpec spec;
     spec.name = h.string("name");
-    if (spec.name.empty() || spec.name.find_first_of(",\"\n") != std::string::npos || spec.name == "time") {
-      throw h.error_at("name", "must be non-empty, not 'time', without commas, quotes or newlines (a CSV column)");
+    if (!is_plain_name(spec.name) || spec.name == "time") {
+      throw h.error_at("name", "must be non-empty, not 'time', without commas, quotes or control characters (a CSV "
+                               "column)");
     }
     if (!names.insert(spec.name).second) throw h.error_at("name", "a second history column named '" + spec.name + "'");
     for (const HistorySpec& reserved : standard_history(problem))

@@ -49,6 +49,10 @@ MaterialRegion read_region(const CaseTable& region, const Problem& problem) {
 void read_materials_section(const CaseTable& materials, Problem& problem) {
   for (const std::string& name : materials.keys()) {
     const CaseTable m = materials.table(name);
+    if (!is_plain_name(name)) {
+      throw m.error("a material name must not contain control characters, commas or double quotes (it names VTU "
+                    "fields and history columns)");
+    }
     MaterialSpec spec;
     spec.name = name;
     spec.model = m.string("model");

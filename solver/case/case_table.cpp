@@ -2,10 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace mmale {
 namespace {
+
+/// A key path as it can be printed: control characters as \u00XX.
+std::string printable(std::string_view path) {
+  std::string out;
+  for (const char c : path) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+      continue;
+    }
+    char code[8];
+    std::snprintf(code, sizeof code, "\\u%04x", byte);
+    out += code;
+  }
+  return out;
+}
 
 std::string format_number(double v) {
   std::ostringstream s;
@@ -60,18 +77,19 @@ const toml::node& CaseTable::require(std::string_view key) const {
 }
 
 CaseError CaseTable::error_at_node(const toml::node& node, const std::string& path, const std::string& message) const {
-  return CaseError(source_prefix(file_, node.source().begin) + path + ": " + message);
+  return CaseError(source_prefix(file_, node.source().begin) + printable(path) + ": " + message);
 }
 
 CaseError CaseTable::error_at(std::string_view key, const std::string& message) const {
   if (const toml::node* node = table_->get(key)) return error_at_node(*node, key_path(key), message);
-  return error(key_path(key) + ": " + message);
+  return error(printable(key_path(key)) + ": " + message);
 }
 
 std::string CaseTable::location() const { return source_prefix(file_, table_->source().begin) + path_; }
 
 CaseError CaseTable::error(const std::string& message) const {
-  const std::string where = path_.empty() ? "" : "[" + path_ + "] ";
+  std::string where;
+  if (!path_.empty()) where.append("[").append(printable(path_)).append("] ");
   return CaseError(source_prefix(file_, table_->source().begin) + where + message);
 }
 
@@ -279,6 +297,15 @@ void CaseTable::reject_unknown_keys() const {
       throw CaseError(source_prefix(file_, key.source().begin) + key_path(key.str()) + ": unknown key");
     }
   }
+}
+
+bool is_plain_name(std::string_view name) {
+  if (name.empty()) return false;
+  for (const char c : name) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f || c == ',' || c == '"') return false;
+  }
+  return true;
 }
 
 }  // namespace mmale

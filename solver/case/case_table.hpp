@@ -92,4 +92,9 @@ class CaseTable {
 /// "file:line:column: " of a source position (just "file: " if unknown).
 std::string source_prefix(const std::string& file, const toml::source_position& position);
 
+/// A name that can head a CSV column and an XML attribute as it is: not
+/// empty, no control characters (bytes below 0x20, 0x7f), commas or
+/// double quotes.
+bool is_plain_name(std::string_view name);
+
 }  // namespace mmale

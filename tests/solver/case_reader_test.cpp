@@ -183,6 +183,17 @@ TEST(CaseReader, RejectsReferencesToUnknownThings) {
               "a geostatic initial stress needs gravity along -y"));
 }
 
+// Names that become VTU field names and CSV columns: no control characters
+// (they made malformed XML and put a NUL into the CSV), commas or quotes.
+TEST(CaseReader, NamesWithControlCharactersAreRefused) {
+  EXPECT_TRUE(contains(error_of("material_name.toml", with("[materials.water]", "[materials.\"wa\\u0001ter\"]")),
+                       "[materials.wa\\u0001ter] a material name must not contain control characters"));
+  EXPECT_TRUE(contains(error_of("material_comma.toml", with("[materials.water]", "[materials.\"wa,ter\"]")),
+                       "a material name must not contain control characters, commas"));
+  EXPECT_TRUE(contains(error_of("column_name.toml", with("name = \"base_force\"", "name = \"base\\u0000force\"")),
+                       "output.history[0].name: must be non-empty, not 'time', without commas, quotes or control"));
+}
+
 // [output.summary]: the headline quantity, read and checked like a history column.
 TEST(CaseReader, ReadsTheHeadlineSummary) {
   const std::string summary = R"([output.summary]

@@ -50,3 +50,10 @@ target_compile_definitions(mixture_hypoplastic_element_driver_test PRIVATE
   ELEMENT_TESTS_DIR="${CMAKE_SOURCE_DIR}/data/element_tests"
   ELEMENT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/element_tests")
 # --- end hypoplasticity ---
+
+# The status string of any int passed from C (a C test: UBSan checks the library's side).
+add_executable(mixture_status_string_c_test status_string_c_test.c)
+target_link_libraries(mixture_status_string_c_test PRIVATE mixture_objects)
+set_target_properties(mixture_status_string_c_test PROPERTIES LINKER_LANGUAGE CXX)
+add_test(NAME MixtureStatus.StatusStringOfAnyIntFromC COMMAND mixture_status_string_c_test)
+set_tests_properties(MixtureStatus.StatusStringOfAnyIntFromC PROPERTIES LABELS "unit")

@@ -52,3 +52,10 @@ vof_unit_test(remap_repair_test)
 vof_unit_test(initialize_exact_test)
 vof_unit_test(remap_transport_update_test)
 # --- end propagation and remap ---
+
+# The status string of any int passed from C (a C test: UBSan checks the library's side).
+add_executable(vof_status_string_c_test status_string_c_test.c)
+target_link_libraries(vof_status_string_c_test PRIVATE vof_objects)
+set_target_properties(vof_status_string_c_test PROPERTIES LINKER_LANGUAGE CXX)
+add_test(NAME CapiStatus.StatusStringOfAnyIntFromC COMMAND vof_status_string_c_test)
+set_tests_properties(CapiStatus.StatusStringOfAnyIntFromC PROPERTIES LABELS "unit")

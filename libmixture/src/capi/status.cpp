@@ -1,10 +1,17 @@
 // Status strings and version queries of the libmixture C API.
+#include <cstring>
+#include <type_traits>
+
 #include "mixture/mixture.h"
 
 extern "C" {
 
 const char* mixture_status_string(mixture_status status) {
-  switch (status) {
+  // A C caller may pass any int: read the bits, not the enumeration (a
+  // load of an enum outside its enumerators is undefined behaviour in C++).
+  std::underlying_type_t<mixture_status> code;
+  std::memcpy(&code, &status, sizeof code);
+  switch (code) {
 #define MIXTURE_STATUS_CASE_(name, value, text) \
   case name:                                    \
     return text;

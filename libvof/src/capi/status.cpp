@@ -4,8 +4,9 @@
 
 extern "C" {
 
+// A C caller may pass any int as the status (see capi::enum_value).
 const char* vof_status_string(vof_status status) {
-  switch (status) {
+  switch (vof::capi::enum_value(status)) {
 #define VOF_STATUS_CASE_(name, value, text) \
   case name:                                \
     return text;

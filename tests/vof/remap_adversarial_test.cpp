@@ -528,15 +528,15 @@ TEST(RemapAdversarial, MaterialTransportMatchesBooleanOracle) {
 
 // A swept region whose displacement segments cross (the edge a -> b moved
 // to b+ left of a+, its swept quadrilateral (a-, b-, b+, a+) a bow tie
-// traversed by the displacements) is rejected by the CFL check although the
-// Courant number is only ~0.3: single pentagon, boundary edge 0 -> 1.
+// traversed by the displacements) is rejected by the CFL check: a unit
+// square turned by half a turn, simple and counter-clockwise before and
+// after (every edge's two displacements cross at the centre).
 TEST(RemapAdversarial, CrossingDisplacementsAreCflViolation) {
   Arrays a;
-  a.xy = {0, 0, 1, 0, 3, 2, 0.5, 5, -2, 2};
-  a.add({0, 1, 2, 3, 4});
+  a.xy = {0, 0, 1, 0, 1, 1, 0, 1};
+  a.add({0, 1, 2, 3});
   Mesh before = create(a);
-  std::vector<double> x1 = a.xy;
-  x1[0] = 1, x1[1] = 1, x1[2] = 0, x1[3] = 1;
+  const std::vector<double> x1 = {1, 1, 0, 1, 0, 0, 1, 0};
   Mesh after;
   const vof_status moved_status = vof_mesh_create_moved(before.m, x1.data(), &after.m);
   ASSERT_EQ(moved_status, VOF_SUCCESS) << vof_last_error_message();

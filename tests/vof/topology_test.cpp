@@ -676,6 +676,11 @@ std::vector<InvalidCase> invalid_cases() {
   coincident.add_element({1, 2, 5, 6, 4});
   cases.push_back({"zero-length edge", coincident, mesh_error, 0, {"degenerate", "zero length"}});
   cases.push_back({"bowtie", with({{0, 4, 1, 3}}), mesh_error, 0, {"self-intersecting"}});
+  // Edges (2,0)-(0,1) and (1,1)-(0,0) cross at (2/3, 2/3); the lobes have
+  // areas 2/3 and 1/6: signed area +1/2, counter-clockwise at the lowest node.
+  cases.push_back({"bowtie of positive area", with({{0, 2, 3, 4}}), mesh_error, 0, {"self-intersecting", "meet"}});
+  // (0,0) -> (2,0) -> (1,0) turns back on itself; signed area +1.
+  cases.push_back({"edge folding back", with({{0, 2, 1, 4, 3}}), mesh_error, 0, {"self-intersecting", "overlap"}});
   MeshArrays three = unit_square_pair();
   three.add_node(0.5, -1.0);  // node 6 below edge 0-1
   three.add_node(0.5, 2.0);   // node 7 above

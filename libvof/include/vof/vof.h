@@ -366,7 +366,8 @@ typedef struct vof_mesh vof_mesh;
  * @brief Create a mesh from caller arrays (copied; the caller keeps them).
  * Rejected with VOF_ERROR_INVALID_MESH and a message naming the element:
  * fewer than 3 nodes, a node index out of range or repeated in an element,
- * clockwise (inverted) or zero-area (degenerate) elements, an edge shared by
+ * clockwise (inverted), zero-area (degenerate) or self-intersecting (not
+ * simple, e.g. a bow-tie quadrilateral) elements, an edge shared by
  * more than two elements or twice in the same direction (non-manifold), and
  * two elements with the same node set (duplicate).
  * @param[in] n_nodes number of nodes, node_xy has 2*n_nodes entries

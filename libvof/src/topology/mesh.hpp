@@ -42,9 +42,10 @@ class Mesh {
   /// is the exact orient2d turn at its lexicographically lowest vertex (the
   /// orientation of any simple polygon): clockwise means inverted, collinear
   /// means degenerate. A zero-length edge is degenerate. An element of four or
-  /// more nodes must also have a positive signed area by eq. (61), which
-  /// rejects self-intersecting elements whose lobes cancel or turn clockwise.
-  /// (Whether an element is simple is not checked otherwise.)
+  /// more nodes must also be simple: edges that are not neighbours do not
+  /// meet and neighbours meet only at their common node (exact segment
+  /// classification; a bow-tie is self-intersecting even where its signed
+  /// area is positive), and have a positive signed area by eq. (61).
   ///
   /// Checks run in this order, the first failure is reported: arguments,
   /// offsets, per element (node range, repeated node, shape), duplicate node

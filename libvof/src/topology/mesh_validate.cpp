@@ -1,7 +1,10 @@
 // Element validation of a Mesh: one pass over the elements (node numbers in
-// range and not repeated, shape: orientation and degeneracy, see mesh.hpp),
-// and, once Alg. 3 is built, no two elements with the same node set; the
-// shape check alone for a moved mesh.
+// range and not repeated, shape: orientation, degeneracy and simplicity,
+// see mesh.hpp), and, once Alg. 3 is built, no two elements with the same
+// node set; the shape check alone for a moved mesh.
+#include <algorithm>
+#include <cmath>
+
 #include "geometry/polygon_area.hpp"
 #include "geometry/predicates.hpp"
 #include "topology/mesh.hpp"
@@ -15,6 +18,22 @@ using mesh_errors::numbered;
 using mesh_errors::throw_invalid_mesh;
 
 bool lexicographically_less(Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+
+// Do the closed segments [p0, p1] and [q0, q1] have a point in common?
+bool segments_meet(Vec2 p0, Vec2 p1, Vec2 q0, Vec2 q1) {
+  const int a = orient2d(p0, p1, q0), b = orient2d(p0, p1, q1);
+  const int c = orient2d(q0, q1, p0), d = orient2d(q0, q1, p1);
+  if (a * b > 0 || c * d > 0) return false;
+  if (a != 0 || b != 0 || c != 0 || d != 0) return true;
+  // Collinear: the projections on the line overlap.
+  const bool along_x = std::abs(p1.x - p0.x) + std::abs(q1.x - q0.x) >= std::abs(p1.y - p0.y) + std::abs(q1.y - q0.y);
+  const auto [p_lo, p_hi] = std::minmax(along_x ? p0.x : p0.y, along_x ? p1.x : p1.y);
+  const auto [q_lo, q_hi] = std::minmax(along_x ? q0.x : q0.y, along_x ? q1.x : q1.y);
+  return p_lo <= q_hi && q_lo <= p_hi;
+}
+
+// Does the edge b -> c turn back along the edge a -> b (collinear, opposite)?
+bool folds_back(Vec2 a, Vec2 b, Vec2 c) { return orient2d(a, b, c) == 0 && dot(b - a, c - b) < 0.0; }
 
 // Throws unless the polygon of element e is counter-clockwise and proper.
 void check_shape(std::span<const Vec2> polygon, std::int64_t e, int base) {
@@ -43,7 +62,24 @@ void check_shape(std::span<const Vec2> polygon, std::int64_t e, int base) {
     throw_invalid_mesh(element() + " is degenerate (zero area): its edges at local node " +
                        numbered(lowest, base) + " are collinear (exact orientation)");
   }
+  // A simple polygon: edges that are not neighbours do not meet, and
+  // neighbours meet only at their common node (exact predicates). A bow-tie
+  // quadrilateral can have a positive signed area and pass the tests above.
   if (n >= 4) {
+    auto point = [&](int i) { return polygon[static_cast<std::size_t>(i % n)]; };
+    for (int i = 0; i < n; ++i) {
+      if (folds_back(point(i), point(i + 1), point(i + 2))) {
+        throw_invalid_mesh(element() + " is self-intersecting: its local edges " + numbered(i, base) + " and " +
+                           numbered((i + 1) % n, base) + " overlap");
+      }
+      for (int j = i + 2; j < n; ++j) {
+        if (i == 0 && j == n - 1) continue;  // neighbours
+        if (segments_meet(point(i), point(i + 1), point(j), point(j + 1))) {
+          throw_invalid_mesh(element() + " is self-intersecting: its local edges " + numbered(i, base) + " and " +
+                             numbered(j, base) + " meet");
+        }
+      }
+    }
     const double area = signed_area(polygon);
     if (area <= 0.0) {
       throw_invalid_mesh(element() + " is self-intersecting: its signed area is " + std::to_string(area) +

@@ -1,6 +1,7 @@
 #include "mesh/gmsh_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
@@ -12,6 +13,7 @@ namespace mmale {
 namespace {
 
 constexpr int gmsh_point = 15, gmsh_line = 1, gmsh_triangle = 2, gmsh_quadrangle = 3;
+constexpr std::int64_t max_tag = std::int64_t{1} << 53;  // the integers a double holds exactly
 
 // The file as lines, read one at a time with line numbers for messages.
 class LineCursor {
@@ -64,12 +66,20 @@ class LineCursor {
   std::size_t next_ = 0;
 };
 
-std::int64_t to_count(double v, const LineCursor& cursor, const char* what) {
-  if (!(v >= 0.0) || v != static_cast<double>(static_cast<std::int64_t>(v))) {
-    throw cursor.error_here(std::string(what) + " must be a non-negative integer");
+/// The integer a number of the file stands for: a whole number in
+/// [min, 2^53] (tested before the conversion, which is undefined out of
+/// range); anything else is an error naming `what`.
+std::int64_t whole_number(double v, const LineCursor& cursor, const char* what, std::int64_t min = 0) {
+  if (!(v >= static_cast<double>(min) && v <= static_cast<double>(max_tag) && v == std::floor(v))) {
+    std::ostringstream found;
+    found << v;
+    throw cursor.error_here(std::string(what) + " must be a whole number in [" + std::to_string(min) + ", 2^53], not " +
+                            found.str());
   }
   return static_cast<std::int64_t>(v);
 }
+
+std::int64_t to_count(double v, const LineCursor& cursor, const char* what) { return whole_number(v, cursor, what); }
 
 struct Element2D {
   std::vector<std::int64_t> node_tags;
@@ -128,11 +138,13 @@ void read_entities(LineCursor& cursor, GmshFile& file) {
       // point: tag x y z n_phys phys...; others: tag min(3) max(3) n_phys phys... n_bound bound...
       const std::size_t first_phys = dim == 0 ? 4 : 7;
       const std::vector<double> v = cursor.next_numbers(first_phys + 1, "an entity");
-      const std::int64_t tag = static_cast<std::int64_t>(v[0]);
+      const std::int64_t tag = whole_number(v[0], cursor, "an entity tag", -max_tag);
       const std::int64_t n_phys = to_count(v[first_phys], cursor, "the number of physical tags");
       if (v.size() < first_phys + 1 + static_cast<std::size_t>(n_phys)) throw cursor.error_here("the entity's physical tags are missing");
       std::vector<std::int64_t> physicals;
-      for (std::int64_t k = 0; k < n_phys; ++k) physicals.push_back(std::abs(static_cast<std::int64_t>(v[first_phys + 1 + static_cast<std::size_t>(k)])));
+      for (std::int64_t k = 0; k < n_phys; ++k)
+        physicals.push_back(
+            std::abs(whole_number(v[first_phys + 1 + static_cast<std::size_t>(k)], cursor, "a physical tag", -max_tag)));
       if (dim == 3 && n_phys > 0) throw cursor.error_here("volume entities are not supported: mmale meshes are 2D");
       if (dim == 2 && physicals.size() > 1) {
         throw cursor.error_here("surface " + std::to_string(tag) + " belongs to " + std::to_string(physicals.size()) +
@@ -167,9 +179,11 @@ void read_elements(LineCursor& cursor, GmshFile& file) {
   const std::int64_t n_blocks = to_count(header[0], cursor, "numEntityBlocks");
   for (std::int64_t b = 0; b < n_blocks; ++b) {
     const std::vector<double> block = cursor.next_numbers(4, "'entityDim entityTag elementType numElementsInBlock'");
-    const int dim = static_cast<int>(block[0]);
-    const std::int64_t entity = static_cast<std::int64_t>(block[1]);
-    const int type = static_cast<int>(block[2]);
+    const std::int64_t dimension = whole_number(block[0], cursor, "entityDim");
+    if (dimension > 3) throw cursor.error_here("entityDim must be 0, 1, 2 or 3, not " + std::to_string(dimension));
+    const int dim = static_cast<int>(dimension);
+    const std::int64_t entity = whole_number(block[1], cursor, "entityTag", -max_tag);
+    const std::int64_t type = whole_number(block[2], cursor, "elementType");
     const std::int64_t n = to_count(block[3], cursor, "numElementsInBlock");
     std::size_t n_nodes = 0;
     switch (type) {
@@ -184,11 +198,12 @@ void read_elements(LineCursor& cursor, GmshFile& file) {
     }
     for (std::int64_t i = 0; i < n; ++i) {
       const std::vector<double> v = cursor.next_numbers(1, "an element 'tag node...'");
-      if (v.size() != 1 + n_nodes) throw cursor.error_here("element " + std::to_string(static_cast<std::int64_t>(v[0])) + " needs exactly " + std::to_string(n_nodes) + " nodes");
+      const std::int64_t element = whole_number(v[0], cursor, "an element tag");
+      if (v.size() != 1 + n_nodes) throw cursor.error_here("element " + std::to_string(element) + " needs exactly " + std::to_string(n_nodes) + " nodes");
       std::vector<std::int64_t> node_tags;
       for (std::size_t k = 1; k < v.size(); ++k) {
-        const auto tag = static_cast<std::int64_t>(v[k]);
-        if (!file.nodes.count(tag)) throw cursor.error_here("element " + std::to_string(static_cast<std::int64_t>(v[0])) + " refers to unknown node " + std::to_string(tag));
+        const std::int64_t tag = whole_number(v[k], cursor, "a node tag");
+        if (!file.nodes.count(tag)) throw cursor.error_here("element " + std::to_string(element) + " refers to unknown node " + std::to_string(tag));
         node_tags.push_back(tag);
       }
       if (type == gmsh_triangle || type == gmsh_quadrangle) {

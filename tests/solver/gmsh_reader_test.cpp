@@ -94,6 +94,20 @@ TEST(GmshReader, RejectsOtherElementTypesNamingTheLine) {
   EXPECT_TRUE(contains(error_of("cut.msh", original().substr(0, original().find("$EndElements"))), "unexpected end of file"));
 }
 
+// Tags, types and counts are whole numbers in range, checked before the
+// conversion: 10.5 was truncated to 10, and 1e300, nan and 99999999999
+// went through out-of-range conversions (undefined behaviour).
+TEST(GmshReader, NumbersThatAreNotTagsAreRefused) {
+  EXPECT_TRUE(contains(error_of("half.msh", replaced("18 2 8 15", "18 2 8 10.5")),
+                       "half.msh:108: a node tag must be a whole number in [0, 2^53], not 10.5"));
+  EXPECT_TRUE(contains(error_of("huge.msh", replaced("18 2 8 15", "18 2 8 1e300")), "huge.msh:108: a node tag"));
+  EXPECT_TRUE(contains(error_of("nan.msh", replaced("18 2 8 15", "nan 2 8 15")),
+                       "nan.msh:108: an element tag must be a whole number in [0, 2^53], not nan"));
+  EXPECT_TRUE(contains(error_of("type.msh", replaced("2 2 2 8", "2 2 99999999999 8")),
+                       "type.msh:107: element type 99999999999 is not supported"));
+  EXPECT_TRUE(contains(error_of("dim.msh", replaced("2 2 2 8", "7 2 2 8")), "dim.msh:107: entityDim must be 0, 1, 2 or 3"));
+}
+
 TEST(GmshReader, ClockwiseElementIsRejectedByLibvof) {
   const Mesh2D mesh = read_gmsh(write_temporary("cw.msh", replaced("18 2 8 15", "18 2 15 8"))).mesh;
   try {

@@ -13,6 +13,7 @@
 #include "app/run_log.hpp"
 #include "case/case_error.hpp"
 #include "case/case_reader.hpp"
+#include "output/output_directory.hpp"
 #include "mixture/mixture.h"
 #include "vof/vof.h"
 
@@ -61,13 +62,16 @@ int main(int argc, char** argv) {
     return exit_invalid_case;
   }
   try {
-    std::filesystem::create_directories(command.output_dir);
+    const OutputDirectory output(command.output_dir, std::filesystem::path(problem.case_file).stem().string());
     log.open_file(command.output_dir + "/mmale.log");
     log.info(std::string("mmale ") + MMALE_VERSION + " (libvof " + vof_version_string() + ", libmixture " +
              mixture_version_string() + ")");
     std::string summary = describe_problem(problem);
     summary.pop_back();  // the log adds the line end
     log.info(summary);
+    if (output.removed() > 0)
+      log.info("removed " + std::to_string(output.removed()) + " result files and temporaries of an earlier run from " +
+               command.output_dir);
     run_case(problem, *simulation, command.output_dir, log);
   } catch (const std::exception& e) {  // StepFailure, I/O errors
     log.error(e.what());

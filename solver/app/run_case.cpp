@@ -110,7 +110,13 @@ void run_case(const Problem& problem, Simulation& simulation, const std::string&
   try {
     summary = run_time_loop(problem.time, start_time, problem.output.interval, callbacks);
   } catch (...) {
-    files.flush_history();  // keep the history up to the failure
+    // Keep the history up to the failure; the failure reported is the
+    // original one, also when the history cannot be written (a full disk).
+    try {
+      files.flush_history();
+    } catch (const std::exception& e) {
+      log.error("the history up to the failure could not be written: " + std::string(e.what()));
+    }
     throw;
   }
   files.flush_history();

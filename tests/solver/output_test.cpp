@@ -1,5 +1,6 @@
 // The output writers (solver/output/, solver/app/result_files.cpp): history
-// CSV and PVD content, atomic replacement, field size checks.
+// CSV and PVD content, atomic replacement (links, devices, failures), the
+// output directory's lock and clean-up, field size checks.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "mesh/structured_mesh.hpp"
 #include "output/atomic_file.hpp"
 #include "output/history_csv.hpp"
+#include "output/output_directory.hpp"
 #include "output/pvd_writer.hpp"
 #include "output/vtu_writer.hpp"
 
@@ -29,7 +31,15 @@ std::string read_all(const std::string& path) {
 std::string fresh_directory(const std::string& name) {
   const std::string dir = ::testing::TempDir() + name;
   std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
   return dir;
+}
+
+// No temporary is left behind in a directory.
+bool has_temporaries(const std::string& dir) {
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().string().ends_with(partial_suffix)) return true;
+  return false;
 }
 
 TEST(HistoryCsv, WritesHeaderAndRowsAtFullPrecision) {
@@ -40,7 +50,7 @@ TEST(HistoryCsv, WritesHeaderAndRowsAtFullPrecision) {
   csv.flush();
   EXPECT_EQ(read_all(dir + "/h.csv"), "time,force,u\n0,1,-2.5\n0.10000000000000001,0.33333333333333331,4.0000000000000001e-300\n");
   EXPECT_THROW(csv.add_row(0.2, {1.0}), std::invalid_argument);
-  EXPECT_FALSE(std::filesystem::exists(dir + "/h.csv.partial"));
+  EXPECT_FALSE(has_temporaries(dir));
 }
 
 TEST(AtomicFile, FailedWriteLeavesThePreviousFile) {
@@ -53,7 +63,68 @@ TEST(AtomicFile, FailedWriteLeavesThePreviousFile) {
                                      }),
                std::runtime_error);
   EXPECT_EQ(read_all(dir + "/f.txt"), "first");
-  EXPECT_THROW(write_file_atomically("/proc/no/such/dir/f.txt", [](std::ostream&) {}), std::exception);
+  EXPECT_FALSE(has_temporaries(dir));
+  try {  // a missing directory is not created
+    write_file_atomically(dir + "/no/such/dir/f.txt", [](std::ostream&) {});
+    ADD_FAILURE() << "wrote into a missing directory";
+  } catch (const std::runtime_error& e) {
+    EXPECT_TRUE(contains(e.what(), "does not exist")) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/no"));
+}
+
+// A symbolic link is followed (the file it names is replaced, the link
+// kept); a device is written in place, not replaced by a regular file, and
+// a write that fails there (/dev/full) is an error; a directory is refused.
+TEST(AtomicFile, LinksAndDevicesAreWrittenThroughNotReplaced) {
+  namespace fs = std::filesystem;
+  const std::string dir = fresh_directory("atomic_targets");
+  write_file_atomically(dir + "/data.txt", [](std::ostream& out) { out << "old"; });
+  fs::create_symlink("data.txt", dir + "/link.txt");
+  write_file_atomically(dir + "/link.txt", [](std::ostream& out) { out << "new"; });
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir + "/link.txt")));
+  EXPECT_EQ(read_all(dir + "/data.txt"), "new");
+
+  write_file_atomically("/dev/null", [](std::ostream& out) { out << "discarded"; });
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  if (fs::exists("/dev/full")) {
+    const std::string large(1 << 16, 'x');  // more than the stream buffers
+    try {
+      write_file_atomically("/dev/full", [&](std::ostream& out) { out << large; });
+      ADD_FAILURE() << "a write to /dev/full succeeded";
+    } catch (const std::runtime_error& e) {
+      EXPECT_TRUE(contains(e.what(), "cannot write '/dev/full'")) << e.what();
+    }
+    EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  }
+  EXPECT_THROW(write_file_atomically(dir, [](std::ostream&) {}), std::runtime_error);
+  EXPECT_FALSE(has_temporaries(dir));
+}
+
+// Two runs into one directory: the second is refused while the first holds
+// it; a run clears the result files and temporaries an earlier run of the
+// same case left, and nothing else.
+TEST(OutputDirectory, IsLockedForTheRunAndClearedOfAnEarlierRunsFiles) {
+  const std::string dir = fresh_directory("output_directory");
+  for (const char* name : {"case_0000.vtu", "case_0012.vtu", "case_interfaces_0003.vtp", "case_0001.vtu.7-0.partial",
+                           "notes.txt", "case_final.vtu", "other_0000.vtu"})
+    std::ofstream(dir + "/" + name) << "x";
+  {
+    const OutputDirectory first(dir, "case");
+    EXPECT_EQ(first.removed(), 4);
+    try {
+      const OutputDirectory second(dir, "case");
+      ADD_FAILURE() << "a second run got the directory";
+    } catch (const std::runtime_error& e) {
+      EXPECT_TRUE(contains(e.what(), "another run is writing into")) << e.what();
+    }
+  }
+  for (const char* kept : {"notes.txt", "case_final.vtu", "other_0000.vtu"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + kept)) << kept;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/case_0000.vtu"));
+  EXPECT_FALSE(has_temporaries(dir));
+  const OutputDirectory again(dir, "case");  // released with the first
+  EXPECT_EQ(again.removed(), 0);
 }
 
 TEST(PvdWriter, ListsTheDatasetsInOrder) {

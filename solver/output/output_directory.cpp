@@ -1,0 +1,66 @@
+#include "output/output_directory.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+#include "output/atomic_file.hpp"
+
+namespace mmale {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// STEM_NNNN.vtu or STEM_interfaces_NNNN.vtp (result_files.hpp).
+bool is_result_file(const std::string& name, const std::string& stem) {
+  const auto numbered = [&](const std::string& prefix, const std::string& extension) {
+    if (name.size() < prefix.size() + 4 + extension.size()) return false;  // at least four digits
+    if (!name.starts_with(prefix) || !name.ends_with(extension)) return false;
+    const auto digits = name.substr(prefix.size(), name.size() - prefix.size() - extension.size());
+    return std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+  };
+  return numbered(stem + "_", ".vtu") || numbered(stem + "_interfaces_", ".vtp");
+}
+
+}  // namespace
+
+OutputDirectory::OutputDirectory(const std::string& path, const std::string& stem) {
+  std::error_code error;
+  fs::create_directories(path, error);
+  if (error) throw std::runtime_error("cannot create the output directory '" + path + "': " + error.message());
+  const std::string lock_path = (fs::path(path) / ".mmale.lock").string();
+  lock_ = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_ < 0) throw std::runtime_error("cannot open '" + lock_path + "': " + std::strerror(errno));
+  if (::flock(lock_, LOCK_EX | LOCK_NB) != 0) {
+    const int reason = errno;
+    ::close(lock_);
+    lock_ = -1;
+    throw std::runtime_error(reason == EWOULDBLOCK
+                                 ? "another run is writing into '" + path + "' (it holds " + lock_path +
+                                       "); give this run another --output directory"
+                                 : "cannot lock '" + lock_path + "': " + std::strerror(reason));
+  }
+  for (const fs::directory_entry& entry : fs::directory_iterator(path, error)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_regular_file(error) || !(is_result_file(name, stem) || name.ends_with(partial_suffix))) continue;
+    if (!fs::remove(entry.path(), error) || error) {
+      throw std::runtime_error("cannot remove '" + entry.path().string() + "', left by an earlier run: " +
+                               error.message());
+    }
+    ++removed_;
+  }
+  if (error) throw std::runtime_error("cannot list the output directory '" + path + "': " + error.message());
+}
+
+OutputDirectory::~OutputDirectory() {
+  if (lock_ >= 0) ::close(lock_);  // releases the flock
+}
+
+}  // namespace mmale

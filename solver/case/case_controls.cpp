@@ -1,9 +1,24 @@
 // [time], [newton] and [output] of a case file.
+#include <cstdio>
 #include <set>
 
 #include "case/case_sections.hpp"
 
 namespace mmale {
+namespace {
+
+// Bounds on the work and the files a case may ask for: beyond them a case
+// is a mistake of units or of a key (it would run or write for ever).
+constexpr double max_steps = 1e8;
+constexpr double max_output_files = 1e5;
+
+std::string format_count(double n) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", n);
+  return text;
+}
+
+}  // namespace
 
 const std::vector<std::string>& history_quantities() {
   static const std::vector<std::string> quantities{"reaction_x", "reaction_y",     "displacement_x", "displacement_y",
@@ -20,6 +35,11 @@ void read_time_section(const CaseTable& time, const std::optional<CaseTable>& ne
   c.dt_min = time.number_or("dt_min", 1e-6 * c.dt, 0.0, c.dt);
   if (c.dt_min == 0.0) throw time.error_at("dt_min", "must be > 0");
   c.dt_max = time.number_or("dt_max", c.dt, c.dt, c.end_time);
+  if (c.end_time / c.dt_max > max_steps) {
+    throw time.error_at(time.contains("dt_max") ? "dt_max" : "dt",
+                        "the run would take at least end / dt_max = " + format_count(c.end_time / c.dt_max) +
+                            " steps, more than " + format_count(max_steps));
+  }
   c.dt_growth = time.number_or("growth", c.dt_growth, 1.0, 10.0);
   c.quasi_static = time.boolean_or("quasi_static", c.quasi_static);
   c.newmark_gamma = time.number_or("newmark_gamma", c.newmark_gamma, 0.5, 1.0);
@@ -54,6 +74,11 @@ void read_solver_section(const std::optional<CaseTable>& solver, Problem& proble
 void read_output_section(const std::optional<CaseTable>& output, Problem& problem) {
   if (!output) return;
   problem.output.interval = output->number_or("interval", 0.0, 0.0, CaseTable::inf);
+  if (problem.output.interval > 0.0 && problem.time.end_time / problem.output.interval > max_output_files) {
+    throw output->error_at("interval", "the run would write end / interval = " +
+                                           format_count(problem.time.end_time / problem.output.interval) +
+                                           " VTU files, more than " + format_count(max_output_files));
+  }
   std::set<std::string> names;
   for (const CaseTable& h : output->array_of_tables("history")) {
     HistorySpec spec;

@@ -11,6 +11,7 @@ namespace mmale {
 namespace {
 
 constexpr std::int64_t max_cells_per_direction = 100000;
+constexpr std::int64_t max_elements = 20000000;
 
 // The node lines of one direction ("x" or "y"): [min, max] with the number
 // of cells and a grading, or the explicit lines "x_lines" ("y_lines").
@@ -44,6 +45,15 @@ Mesh2D read_rectangle(const CaseTable& mesh) {
   spec.shape = mesh.choice_or("elements", {"quadrilateral", "triangle"}, "quadrilateral") == "triangle"
                    ? CellShape::triangle
                    : CellShape::quadrilateral;
+  const auto cells = [](std::int64_t n, const std::vector<double>& lines) {
+    return lines.empty() ? n : static_cast<std::int64_t>(lines.size()) - 1;
+  };
+  const std::int64_t elements =
+      cells(spec.nx, spec.x_lines) * cells(spec.ny, spec.y_lines) * (spec.shape == CellShape::triangle ? 2 : 1);
+  if (elements > max_elements) {
+    throw mesh.error("the mesh would have " + std::to_string(elements) + " elements, more than " +
+                     std::to_string(max_elements) + " (the solver needs about 8 KiB per element)");
+  }
   return rectangle_mesh(spec);
 }
 

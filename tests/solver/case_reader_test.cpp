@@ -183,6 +183,19 @@ TEST(CaseReader, RejectsReferencesToUnknownThings) {
               "a geostatic initial stress needs gravity along -y"));
 }
 
+// A case that would run or write without end, or need more memory than any
+// machine, is refused by the reader (and so by --check), naming the key.
+TEST(CaseReader, RejectsRunsWithoutEnd) {
+  EXPECT_TRUE(contains(error_of("long.toml", with("end = 1.0\ndt = 0.1\ndt_max = 0.2", "end = 1e9\ndt = 0.1\ndt_max = 1.0")),
+                       "time.dt_max: the run would take at least end / dt_max = 1e+09 steps, more than 1e+08"));
+  EXPECT_TRUE(contains(error_of("steps.toml", with("end = 1.0\ndt = 0.1\ndt_max = 0.2", "end = 1e300\ndt = 1e-300")),
+                       "time.dt: the run would take at least end / dt_max = inf"));
+  EXPECT_TRUE(contains(error_of("files.toml", with("interval = 0.25", "interval = 1e-6")),
+                       "output.interval: the run would write end / interval = 1e+06 VTU files, more than 1e+05"));
+  EXPECT_TRUE(contains(error_of("cells.toml", with("nx = 8\nny = 4", "nx = 100000\nny = 100000")),
+                       "the mesh would have 10000000000 elements, more than 20000000"));
+}
+
 // Names that become VTU field names and CSV columns: no control characters
 // (they made malformed XML and put a NUL into the CSV), commas or quotes.
 TEST(CaseReader, NamesWithControlCharactersAreRefused) {

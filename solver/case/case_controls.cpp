@@ -33,6 +33,8 @@ void read_time_section(const CaseTable& time, const std::optional<CaseTable>& ne
   c.dt = time.number("dt", 0.0, c.end_time);
   if (c.dt == 0.0) throw time.error_at("dt", "must be > 0");
   c.dt_min = time.number_or("dt_min", 1e-6 * c.dt, 0.0, c.dt);
+  if (c.dt_min == 0.0 && !time.contains("dt_min"))
+    throw time.error_at("dt", "is too small: the default dt_min = 1e-6 dt underflows to 0");
   if (c.dt_min == 0.0) throw time.error_at("dt_min", "must be > 0");
   c.dt_max = time.number_or("dt_max", c.dt, c.dt, c.end_time);
   if (c.end_time / c.dt_max > max_steps) {

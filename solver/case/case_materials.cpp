@@ -62,7 +62,8 @@ void read_materials_section(const CaseTable& materials, Problem& problem) {
     const bool has_density = spec.model != "void" && !spec.model.starts_with("saturated_granular:");
     if (has_density) spec.density = m.number("density", 0.0, CaseTable::inf);
     else if (m.contains("density")) throw m.error_at("density", "model '" + spec.model + "' takes no density");
-    if (const auto parameters = m.optional_table("parameters")) {
+    const auto parameters = m.optional_table("parameters");
+    if (parameters) {
       for (const std::string& p : parameters->keys()) {
         if (p == "density") throw parameters->error_at(p, "give the density as " + m.path() + ".density");
         spec.parameters.emplace_back(p, parameters->number(p));
@@ -72,7 +73,14 @@ void read_materials_section(const CaseTable& materials, Problem& problem) {
     try {
       spec.density = validated_density(spec);
     } catch (const CaseError& e) {
-      throw m.error(e.what());
+      // At the parameter libmixture's message names, if it names one.
+      const std::string message = e.what();
+      if (parameters)
+        for (const auto& parameter : spec.parameters)
+          if (message.find("'" + parameter.first + "'") != std::string::npos)
+            throw parameters->error_at(parameter.first, message);
+      if (m.contains("density") && message.find("'density'") != std::string::npos) throw m.error_at("density", message);
+      throw m.error(message);
     }
     problem.materials.push_back(std::move(spec));
   }

@@ -8,6 +8,8 @@ namespace mmale {
 
 Problem read_case(const std::string& path) {
   toml::table root;
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw CaseError(path + ": is a directory, not a case file");
   try {
     root = toml::parse_file(path);
   } catch (const toml::parse_error& e) {

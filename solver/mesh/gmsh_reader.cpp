@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -19,6 +20,8 @@ constexpr std::int64_t max_tag = std::int64_t{1} << 53;  // the integers a doubl
 class LineCursor {
  public:
   explicit LineCursor(const std::string& path) : path_(path) {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw CaseError(path + ": is a directory, not a Gmsh mesh file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw CaseError(path + ": cannot open the Gmsh mesh file");
     std::string line;

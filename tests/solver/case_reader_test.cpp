@@ -262,7 +262,17 @@ TEST(CaseReader, MaterialsAreCheckedByLibmixture) {
   EXPECT_TRUE(contains(error_of("model.toml", with("model = \"von_mises\"", "model = \"von_misses\"")),
                        "model 'von_misses' is unknown"));
   EXPECT_TRUE(contains(error_of("param.toml", with("yield_stress = 2.0e4", "yield_strength = 2.0e4")), "yield_strength"));
-  EXPECT_TRUE(contains(error_of("nu.toml", with("poisson_ratio = 0.45", "poisson_ratio = 0.5")), "poisson_ratio"));
+  EXPECT_TRUE(contains(error_of("nu.toml", with("poisson_ratio = 0.45", "poisson_ratio = 0.5")),
+                       "nu.toml:24:17: materials.clay.parameters.poisson_ratio: libmixture rejects"));  // at the key
+  EXPECT_TRUE(error_of("nu.toml", with("poisson_ratio = 0.45", "poisson_ratio = 0.5")).ends_with("must be in (-1, 0.5)"));
+  EXPECT_TRUE(contains(error_of("dt_tiny.toml", with("dt = 0.1", "dt = 1e-320")),
+                       "time.dt: is too small: the default dt_min = 1e-6 dt underflows to 0"));
+  try {
+    read_case(::testing::TempDir());
+    ADD_FAILURE() << "read a directory as a case";
+  } catch (const CaseError& e) {
+    EXPECT_TRUE(contains(e.what(), "is a directory, not a case file")) << e.what();
+  }
   EXPECT_TRUE(contains(error_of("density.toml", with("density = 1800.0", "")),
                        "[materials.clay] missing required key 'materials.clay.density'"));
   EXPECT_TRUE(contains(error_of("void.toml", valid_case + "[materials.empty]\nmodel = \"void\"\ndensity = 0.0\n"),

@@ -15,7 +15,14 @@ void check_vof(vof_status status, const char* call) {
 VofMesh::VofMesh(const Mesh2D& mesh) {
   const vof_status status = vof_mesh_create(mesh.n_nodes(), mesh.node_xy.data(), mesh.n_elements(), mesh.n_elements(),
                                             mesh.element_offsets.data(), mesh.element_nodes.data(), 0, &mesh_);
-  if (status != VOF_SUCCESS) throw CaseError(std::string("invalid mesh: ") + vof_last_error_message());
+  if (status == VOF_SUCCESS) return;
+  std::string message = vof_last_error_message();  // "invalid mesh: element ..." for VOF_ERROR_INVALID_MESH
+  if (status != VOF_ERROR_INVALID_MESH) message = "libvof rejects the mesh: " + message;
+  if (message.find("run clockwise") != std::string::npos) {
+    message += "; if a whole Gmsh surface runs clockwise, reverse it (Gmsh: `ReverseMesh Surface{...};` in the .geo "
+               "file, or orient its curve loop counter-clockwise) and mesh it again";
+  }
+  throw CaseError(message);
 }
 
 VofMesh::~VofMesh() { vof_mesh_destroy(&mesh_); }

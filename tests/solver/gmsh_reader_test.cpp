@@ -116,6 +116,8 @@ TEST(GmshReader, ClockwiseElementIsRejectedByLibvof) {
   } catch (const CaseError& e) {
     EXPECT_TRUE(contains(e.what(), "element 4"));  // the first triangle
     EXPECT_TRUE(contains(e.what(), "inverted"));
+    EXPECT_FALSE(contains(e.what(), "invalid mesh: invalid mesh")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "ReverseMesh")) << e.what();  // how to fix a reversed surface
   }
 }
 

@@ -144,5 +144,9 @@ install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/mixtureConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/mixtureConfigVersion.cmake
   DESTINATION ${MIXTURE_CMAKE_DIR})
+# The prefix relative to the installed .pc file, right for a libdir of any depth
+# (lib, lib64, lib/x86_64-linux-gnu).
+file(RELATIVE_PATH PC_PREFIX_FROM_PCFILEDIR "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" PC_PREFIX_FROM_PCFILEDIR "${PC_PREFIX_FROM_PCFILEDIR}")
 configure_file(cmake/mixture.pc.in ${CMAKE_CURRENT_BINARY_DIR}/mixture.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mixture.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -156,5 +156,9 @@ install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/vofConfigVersion.cmake
   DESTINATION ${VOF_CMAKE_DIR})
 
+# The prefix relative to the installed .pc file, right for a libdir of any depth
+# (lib, lib64, lib/x86_64-linux-gnu).
+file(RELATIVE_PATH PC_PREFIX_FROM_PCFILEDIR "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" PC_PREFIX_FROM_PCFILEDIR "${PC_PREFIX_FROM_PCFILEDIR}")
 configure_file(cmake/vof.pc.in ${CMAKE_CURRENT_BINARY_DIR}/vof.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vof.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -11,6 +11,14 @@ add_executable(vof-fractions demo/vof_fractions.cpp demo/region_file.cpp)
 target_link_libraries(vof-fractions PRIVATE vof::vof mmale_output)
 target_include_directories(vof-fractions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 install(TARGETS vof-fractions RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Installed programs find libvof and libmixture next to them, bin/../lib
+# (any libdir), wherever the prefix is.
+if(APPLE)
+  set(MMALE_INSTALL_RPATH "@loader_path/../${CMAKE_INSTALL_LIBDIR}")
+else()
+  set(MMALE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+set_target_properties(vof-fractions PROPERTIES INSTALL_RPATH "${MMALE_INSTALL_RPATH}")
 
 # The libvof demonstration: exact volume fractions of the embankment example.
 add_custom_target(vof-demo
@@ -88,6 +96,7 @@ if(TARGET mmale_fem)
   # mmale_fem uses mmale_model (PiecewiseLinear): listed after it.
   target_link_libraries(mmale PRIVATE mmale_app mmale_cycle mmale_model)
   target_compile_definitions(mmale PRIVATE MMALE_VERSION="${PROJECT_VERSION}")
+  set_target_properties(mmale PROPERTIES INSTALL_RPATH "${MMALE_INSTALL_RPATH}")
   install(TARGETS mmale RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   # The README's main job: the strip footing's limit load against
   # Prandtl's (2 + pi) c_u (about 5 s); it ends with the headline line.

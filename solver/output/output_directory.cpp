@@ -47,12 +47,29 @@ OutputDirectory::OutputDirectory(const std::string& path, const std::string& ste
                                        "); give this run another --output directory"
                                  : "cannot lock '" + lock_path + "': " + std::strerror(reason));
   }
-  for (const fs::directory_entry& entry : fs::directory_iterator(path, error)) {
-    const std::string name = entry.path().filename().string();
-    if (!entry.is_regular_file(error) || !(is_result_file(name, stem) || name.ends_with(partial_suffix))) continue;
-    if (!fs::remove(entry.path(), error) || error) {
-      throw std::runtime_error("cannot remove '" + entry.path().string() + "', left by an earlier run: " +
-                               error.message());
+  try {
+    remove_earlier_results(path, stem);
+  } catch (...) {
+    ::close(lock_);
+    throw;
+  }
+}
+
+void OutputDirectory::remove_earlier_results(const std::string& path, const std::string& stem) {
+  std::error_code error;
+  fs::directory_iterator entries(path, error);
+  if (error) throw std::runtime_error("cannot list the output directory '" + path + "': " + error.message());
+  for (; entries != fs::directory_iterator(); entries.increment(error)) {
+    if (error) throw std::runtime_error("cannot list the output directory '" + path + "': " + error.message());
+    const fs::path file = entries->path();
+    const std::string name = file.filename().string();
+    std::error_code type_error;
+    if (!entries->is_regular_file(type_error) || !(is_result_file(name, stem) || name.ends_with(partial_suffix)))
+      continue;
+    std::error_code remove_error;
+    if (!fs::remove(file, remove_error)) {
+      throw std::runtime_error("cannot remove '" + file.string() + "', left by an earlier run: " +
+                               remove_error.message());
     }
     ++removed_;
   }

@@ -24,6 +24,8 @@ class OutputDirectory {
   int removed() const { return removed_; }
 
  private:
+  void remove_earlier_results(const std::string& path, const std::string& stem);
+
   int lock_ = -1;
   int removed_ = 0;
 };

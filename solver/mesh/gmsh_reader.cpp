@@ -82,8 +82,6 @@ std::int64_t whole_number(double v, const LineCursor& cursor, const char* what, 
   return static_cast<std::int64_t>(v);
 }
 
-std::int64_t to_count(double v, const LineCursor& cursor, const char* what) { return whole_number(v, cursor, what); }
-
 struct Element2D {
   std::vector<std::int64_t> node_tags;
   std::int64_t entity = 0;
@@ -119,7 +117,7 @@ void read_format(LineCursor& cursor, GmshFile& file) {
 }
 
 void read_physical_names(LineCursor& cursor, GmshFile& file) {
-  const std::int64_t n = to_count(cursor.next_numbers(1, "the number of physical names")[0], cursor, "the number of physical names");
+  const std::int64_t n = whole_number(cursor.next_numbers(1, "the number of physical names")[0], cursor, "the number of physical names");
   for (std::int64_t i = 0; i < n; ++i) {
     const std::string& line = cursor.next_line("a physical name 'dim tag \"name\"'");
     const auto open = line.find('"'), close = line.rfind('"');
@@ -136,13 +134,13 @@ void read_physical_names(LineCursor& cursor, GmshFile& file) {
 void read_entities(LineCursor& cursor, GmshFile& file) {
   const std::vector<double> counts = cursor.next_numbers(4, "the entity counts");
   for (int dim = 0; dim < 4; ++dim) {
-    const std::int64_t n = to_count(counts[static_cast<std::size_t>(dim)], cursor, "an entity count");
+    const std::int64_t n = whole_number(counts[static_cast<std::size_t>(dim)], cursor, "an entity count");
     for (std::int64_t i = 0; i < n; ++i) {
       // point: tag x y z n_phys phys...; others: tag min(3) max(3) n_phys phys... n_bound bound...
       const std::size_t first_phys = dim == 0 ? 4 : 7;
       const std::vector<double> v = cursor.next_numbers(first_phys + 1, "an entity");
       const std::int64_t tag = whole_number(v[0], cursor, "an entity tag", -max_tag);
-      const std::int64_t n_phys = to_count(v[first_phys], cursor, "the number of physical tags");
+      const std::int64_t n_phys = whole_number(v[first_phys], cursor, "the number of physical tags");
       if (v.size() < first_phys + 1 + static_cast<std::size_t>(n_phys)) throw cursor.error_here("the entity's physical tags are missing");
       std::vector<std::int64_t> physicals;
       for (std::int64_t k = 0; k < n_phys; ++k)
@@ -161,12 +159,12 @@ void read_entities(LineCursor& cursor, GmshFile& file) {
 
 void read_nodes(LineCursor& cursor, GmshFile& file) {
   const std::vector<double> header = cursor.next_numbers(4, "'numEntityBlocks numNodes minNodeTag maxNodeTag'");
-  const std::int64_t n_blocks = to_count(header[0], cursor, "numEntityBlocks");
+  const std::int64_t n_blocks = whole_number(header[0], cursor, "numEntityBlocks");
   for (std::int64_t b = 0; b < n_blocks; ++b) {
     const std::vector<double> block = cursor.next_numbers(4, "'entityDim entityTag parametric numNodesInBlock'");
-    const std::int64_t n = to_count(block[3], cursor, "numNodesInBlock");
+    const std::int64_t n = whole_number(block[3], cursor, "numNodesInBlock");
     std::vector<std::int64_t> tags;
-    for (std::int64_t i = 0; i < n; ++i) tags.push_back(to_count(cursor.next_numbers(1, "a node tag")[0], cursor, "a node tag"));
+    for (std::int64_t i = 0; i < n; ++i) tags.push_back(whole_number(cursor.next_numbers(1, "a node tag")[0], cursor, "a node tag"));
     for (std::int64_t i = 0; i < n; ++i) {
       const std::vector<double> xyz = cursor.next_numbers(3, "node coordinates 'x y z'");
       if (xyz[2] != 0.0) throw cursor.error_here("node " + std::to_string(tags[static_cast<std::size_t>(i)]) + " has z != 0: mmale meshes lie in the x-y plane");
@@ -179,7 +177,7 @@ void read_nodes(LineCursor& cursor, GmshFile& file) {
 
 void read_elements(LineCursor& cursor, GmshFile& file) {
   const std::vector<double> header = cursor.next_numbers(4, "'numEntityBlocks numElements minElementTag maxElementTag'");
-  const std::int64_t n_blocks = to_count(header[0], cursor, "numEntityBlocks");
+  const std::int64_t n_blocks = whole_number(header[0], cursor, "numEntityBlocks");
   for (std::int64_t b = 0; b < n_blocks; ++b) {
     const std::vector<double> block = cursor.next_numbers(4, "'entityDim entityTag elementType numElementsInBlock'");
     const std::int64_t dimension = whole_number(block[0], cursor, "entityDim");
@@ -187,7 +185,7 @@ void read_elements(LineCursor& cursor, GmshFile& file) {
     const int dim = static_cast<int>(dimension);
     const std::int64_t entity = whole_number(block[1], cursor, "entityTag", -max_tag);
     const std::int64_t type = whole_number(block[2], cursor, "elementType");
-    const std::int64_t n = to_count(block[3], cursor, "numElementsInBlock");
+    const std::int64_t n = whole_number(block[3], cursor, "numElementsInBlock");
     std::size_t n_nodes = 0;
     switch (type) {
       case gmsh_point: n_nodes = 1; break;

@@ -19,10 +19,10 @@ std::runtime_error failure(const std::string& path, const std::string& what) {
   return std::runtime_error("cannot write '" + path + "': " + what);
 }
 
-/// Writes `file` in place (a device or a FIFO: no temporary, no rename).
-void write_directly(const fs::path& file, const std::string& path, const std::function<void(std::ostream&)>& write) {
+/// Writes `file` (PATH itself, or its temporary) through `write`.
+void write_to(const fs::path& file, const std::string& path, const std::function<void(std::ostream&)>& write) {
   std::ofstream out(file);
-  if (!out) throw failure(path, std::strerror(errno));
+  if (!out) throw failure(path, "cannot open '" + file.string() + "' (" + std::strerror(errno) + ")");
   write(out);
   out.flush();
   if (!out) throw failure(path, "the write failed (" + std::string(std::strerror(errno)) + ")");
@@ -49,8 +49,8 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   }
   const fs::file_status status = fs::status(target, error);
   if (fs::is_directory(status)) throw failure(path, "it is a directory");
-  if (fs::exists(status) && !fs::is_regular_file(status)) {
-    write_directly(target, path, write);
+  if (fs::exists(status) && !fs::is_regular_file(status)) {  // a device or a FIFO: in place, no rename
+    write_to(target, path, write);
     return;
   }
   const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -60,13 +60,7 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   const fs::path temporary =
       target.string() + "." + std::to_string(::getpid()) + "-" + std::to_string(counter++) + partial_suffix;
   try {
-    {
-      std::ofstream out(temporary);
-      if (!out) throw failure(path, "cannot create '" + temporary.string() + "' (" + std::strerror(errno) + ")");
-      write(out);
-      out.flush();
-      if (!out) throw failure(path, "the write failed (" + std::string(std::strerror(errno)) + ")");
-    }
+    write_to(temporary, path, write);
     sync_to_disk(temporary, path);
     fs::rename(temporary, target, error);
     if (error) throw failure(path, "cannot rename '" + temporary.string() + "' to it: " + error.message());

@@ -16,22 +16,6 @@ constexpr double angle_tolerance = 1e-12;  // rad
 constexpr double first_step = 0.05;        // rad, of the bracketing search
 constexpr double golden_ratio = std::numbers::phi;
 
-// Boundary ghost of edge I of owned element e: boundary edges are ordered by
-// element, then local edge (Mesh::boundary_element), so a binary search finds
-// it. Returns -1 if the edge is not a boundary edge.
-std::int64_t ghost_of(const Mesh& mesh, std::int64_t e, int edge) {
-  std::int64_t lo = 0, hi = mesh.n_boundary_edges();
-  while (lo < hi) {  // first ghost of an element >= e
-    const std::int64_t mid = lo + (hi - lo) / 2;
-    if (mesh.boundary_element(mid) < e) lo = mid + 1;
-    else hi = mid;
-  }
-  for (std::int64_t g = lo; g < mesh.n_boundary_edges() && mesh.boundary_element(g) == e; ++g) {
-    if (mesh.boundary_local_edge(g) == edge) return g;
-  }
-  return -1;
-}
-
 // Mirror image of p across the line through a and b (as Mesh::ghost_vertex
 // reflects, for the free edges of halo elements, which carry no ghost).
 Vec2 reflect(Vec2 p, Vec2 a, Vec2 b) {
@@ -67,7 +51,7 @@ void collect_neighbours(const Mesh& mesh, StridedField field, std::int64_t e, Lv
       add_element(k);
       continue;
     }
-    const std::int64_t g = k == VOF_NO_ELEMENT ? ghost_of(mesh, e, I) : -1;
+    const std::int64_t g = k == VOF_NO_ELEMENT ? mesh.boundary_ghost(e, I) : -1;
     if (g >= 0) {
       for (int j = 0; j < mesh.ghost_size(g); ++j) scratch.vertices.push_back(mesh.ghost_vertex(g, j));
     } else {  // free edge of a halo element: the same mirror image, made here

@@ -49,6 +49,19 @@ void Mesh::corner_neighbours(std::int64_t e, std::vector<std::int64_t>& result) 
   result.resize(kept);
 }
 
+std::int64_t Mesh::boundary_ghost(std::int64_t e, int edge) const noexcept {
+  std::int64_t lo = 0, hi = n_boundary_edges();
+  while (lo < hi) {  // first ghost of an element >= e
+    const std::int64_t mid = lo + (hi - lo) / 2;
+    if (boundary_element(mid) < e) lo = mid + 1;
+    else hi = mid;
+  }
+  for (std::int64_t g = lo; g < n_boundary_edges() && boundary_element(g) == e; ++g) {
+    if (boundary_local_edge(g) == edge) return g;
+  }
+  return -1;
+}
+
 Vec2 Mesh::ghost_vertex(std::int64_t g, int j) const noexcept {
   const std::int64_t e = boundary_element(g);
   const int edge = boundary_local_edge(g);

@@ -151,6 +151,10 @@ class Mesh {
     return boundary_local_edges_[static_cast<std::size_t>(g)];
   }
 
+  /// The boundary ghost of local edge `edge` of owned element e (a binary
+  /// search over the ordered boundary edges), -1 if it is no boundary edge.
+  std::int64_t boundary_ghost(std::int64_t e, int edge) const noexcept;
+
   /// Number of vertices of ghost g (that of the element it mirrors).
   int ghost_size(std::int64_t g) const noexcept { return element_size(boundary_element(g)); }
   /// Vertex j of ghost g: the element's polygon reflected across the line of

@@ -60,6 +60,7 @@ add_library(vof_objects OBJECT
   # --- propagation and remap ---
   src/remap/swept_region.cpp
   src/remap/truncation_volume.cpp
+  src/remap/corner_transport.cpp
   src/remap/transport.cpp
   src/remap/fraction_repair.cpp
   src/remap/material_transport.cpp

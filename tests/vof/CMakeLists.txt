@@ -47,6 +47,7 @@ target_compile_definitions(topology_test PRIVATE VOF_TEST_DATA_DIR="${PROJECT_SO
 vof_unit_test(remap_moved_mesh_test)
 vof_unit_test(remap_transport_test)
 vof_unit_test(remap_materials_test)
+vof_unit_test(remap_corner_transport_test)
 vof_unit_test(remap_field_test)
 vof_unit_test(remap_repair_test)
 vof_unit_test(initialize_exact_test)

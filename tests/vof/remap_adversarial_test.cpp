@@ -247,7 +247,9 @@ struct Oracle {
 };
 
 /// Material transport by intersection of every transported region with the
-/// donor's slot regions (box ∩ H_s ∩ ¬H_0 ... ∩ ¬H_{s-1}), then eq. (73).
+/// material regions of every element of x- (element ∩ slot, the slot being
+/// box ∩ H_s ∩ ¬H_0 ... ∩ ¬H_{s-1}: corner transport), then eq. (73). The
+/// regions of these trials stay inside the domain (no ghost).
 Oracle oracle(const Arrays& a, const Mesh& before, const std::vector<double>& x1, int n_mat,
               const std::vector<double>& f, vof_interface_method method) {
   const auto n_el = static_cast<std::size_t>(a.n_elements());
@@ -287,23 +289,46 @@ Oracle oracle(const Arrays& a, const Mesh& before, const std::vector<double>& x1
   for (std::size_t i = 0; i < vol.size(); ++i) vol[i] = f[i] * v0[i / nm];
   std::vector<double> available = vol;
   Oracle out;
-  const auto move = [&](const Poly& region, std::size_t e, std::int64_t nb) {
-    const double area = signed_area(region);
+  // convex ∩ convex (both counter-clockwise), by the edges of the second.
+  const auto clip_by_convex = [](Poly p, const Poly& by) {
+    for (std::size_t i = 0; i < by.size() && p.size() >= 3; ++i) {
+      const auto& q0 = by[i];
+      const auto& q1 = by[(i + 1) % by.size()];
+      const double n[2] = {q1[1] - q0[1], q0[0] - q1[0]};
+      p = clip(p, n, n[0] * q0[0] + n[1] * q0[1]);
+    }
+    return p;
+  };
+  // The region (signed triangles) moves from donor to receiver the part of
+  // it in each material region of every element of x- (element ∩ slot).
+  const auto move = [&](const std::vector<Poly>& triangles, std::size_t e, std::int64_t nb) {
+    double area = 0.0;
+    for (const Poly& t : triangles) area += signed_area(t);
     if (area == 0.0) return;
-    Poly oriented = region;
-    if (area < 0.0) std::reverse(oriented.begin(), oriented.end());
     const auto self = static_cast<std::int64_t>(e);
     const std::int64_t donor = area > 0.0 ? self : (nb >= 0 ? nb : self);
     const std::int64_t receiver = area > 0.0 ? nb : static_cast<std::int64_t>(e);
     const auto du = static_cast<std::size_t>(donor);
-    const std::vector<Poly> r = slots(du);
-    for (std::size_t s = 0; s < r.size(); ++s) {
-      const auto k = static_cast<std::size_t>(cut_mat[du * nm + s]);
-      const double moved_volume = intersection_area(oriented, r[s]);
-      if (area > 0.0 || nb >= 0) vol[du * nm + k] -= moved_volume, leaving[du * nm + k] += moved_volume;
-      if (receiver >= 0) {
-        vol[static_cast<std::size_t>(receiver) * nm + k] += moved_volume;
-        available[static_cast<std::size_t>(receiver) * nm + k] += moved_volume;
+    for (std::size_t c = 0; c < n_el; ++c) {
+      const Poly element = a.polygon(static_cast<std::int64_t>(c), x0);
+      const std::vector<Poly> r = slots(c);
+      for (std::size_t s = 0; s < r.size(); ++s) {
+        if (r[s].size() < 3) continue;
+        const auto k = static_cast<std::size_t>(cut_mat[c * nm + s]);
+        double moved_volume = 0.0;
+        for (const Poly& t : triangles) {
+          const double t_area = signed_area(t);
+          if (t_area == 0.0) continue;
+          Poly ccw = t;
+          if (t_area < 0.0) std::reverse(ccw.begin(), ccw.end());
+          moved_volume += std::copysign(intersection_area(clip_by_convex(ccw, r[s]), element), t_area);
+        }
+        moved_volume *= area > 0.0 ? 1.0 : -1.0;  // oriented as leaving the donor
+        if (area > 0.0 || nb >= 0) vol[du * nm + k] -= moved_volume, leaving[du * nm + k] += moved_volume;
+        if (receiver >= 0) {
+          vol[static_cast<std::size_t>(receiver) * nm + k] += moved_volume;
+          available[static_cast<std::size_t>(receiver) * nm + k] += moved_volume;
+        }
       }
     }
   };
@@ -326,8 +351,8 @@ Oracle oracle(const Arrays& a, const Mesh& before, const std::vector<double>& x1
         const double dx = bm[0] - am[0], dy = bm[1] - am[1], ex = bp[0] - ap[0], ey = bp[1] - ap[1];
         const double t = ((ap[0] - am[0]) * ey - (ap[1] - am[1]) * ex) / (dx * ey - dy * ex);
         const std::array<double, 2> p{am[0] + t * dx, am[1] + t * dy};
-        move({am, p, ap}, e, nb);
-        move({p, bm, bp}, e, nb);
+        move({{am, p, ap}}, e, nb);
+        move({{p, bm, bp}}, e, nb);
         continue;
       }
       if (am == ap || bm == bp) {
@@ -337,7 +362,7 @@ Oracle oracle(const Arrays& a, const Mesh& before, const std::vector<double>& x1
         for (std::size_t i = 0; i < 4; ++i) turns += orient(quad[i], quad[(i + 1) % 4], quad[(i + 2) % 4]);
         ++out.shapes[std::abs(turns) == 4 ? kConvex : kNonConvex];
       }
-      move(quad, e, nb);
+      move({{am, bm, bp}, {am, bp, ap}}, e, nb);
     }
   }
   out.fractions_after.resize(vol.size());

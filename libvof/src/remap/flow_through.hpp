@@ -50,10 +50,15 @@ inline double through_part(double outflow, double holding) noexcept {
 /// inflow volume (1 for per-volume weights) and u_in the weight-mean of its
 /// inflow values. Since that inflow may itself come from a flow-through
 /// donor, Gauss-Seidel sweeps over the donors run until the fluxes stop
-/// changing, at most max_through_sweeps (then the last fluxes are used:
-/// still conservative, sender and receiver using the same flux). Where
+/// changing, at most max_through_sweeps (then the last fluxes are used,
+/// sender and receiver using the same flux; an element that held none of
+/// the material then keeps its inflow mean, which differs from what it sent
+/// by the sweeps' residual). Corner transport makes chains and cycles of
+/// such donors common (material passing a corner, sent on by an element
+/// that held none of it): 8 sweeps left 2e-11 of a material field's
+/// quantity unconserved on perturbed triangles, 64 leave round-off. Where
 /// nothing flows in (round-off), the donor's own density and value are used.
-constexpr int max_through_sweeps = 8;
+constexpr int max_through_sweeps = 64;
 void add_through_flows(std::span<const ThroughDonor> donors, std::span<const FlowLink> links, std::size_t nc,
                        bool per_volume, std::span<double> weights, std::span<double> values);
 

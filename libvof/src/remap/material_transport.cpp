@@ -1,5 +1,6 @@
 #include "remap/material_transport.hpp"
 
+#include "remap/corner_transport.hpp"
 #include "remap/flow_through.hpp"
 #include "remap/fraction_repair.hpp"
 #include "remap/truncation_volume.hpp"
@@ -33,37 +34,67 @@ void bound_region_shares(std::span<RegionMoments> shares, RegionMoments region, 
   for (std::size_t k = 0; k < shares.size(); ++k) shares[k] = scaled(region, donor_fractions[k]);
 }
 
+// Whether every element of the neighbourhood holds one and the same
+// material (returned in `material`): the region is then all of it.
+bool uniform_neighbourhood(const MaterialInterfaces& interfaces, std::span<const std::int64_t> elements, int& material) {
+  material = interfaces.material(elements[0], 0);
+  for (const std::int64_t e : elements) {
+    if (interfaces.cuts(e) != 0 || interfaces.material(e, 0) != material) return false;
+  }
+  return true;
+}
+
 // The material shares of region j (volumes moved from donor to receiver, and
-// their first moments): truncation volumes with the donor's material
-// regions (Alg. 6 line 10), the last material of the donor taking the
-// remainder. Volume entering through the domain boundary carries the state
-// of the element itself (the zero-gradient ghost): it is cut by the
-// element's own material regions, its interfaces extended.
+// their first moments): truncation volumes (Alg. 6 line 10) with the
+// material regions of the elements the region covers on x-
+// and of their boundary ghosts (corner_transport.hpp): volume entering
+// through the domain boundary carries the state of the boundary elements
+// next to it, their interfaces extended (the zero-gradient ghost). Where the
+// region lies in the convex donor, the donor's half-planes are its material
+// regions and the last material takes the remainder (eq. (71)
+// consistency).
 void region_material_shares(const Transport& transport, std::size_t j, std::span<const double> fractions,
-                          MaterialTransport& out, std::span<RegionMoments> shares) {
+                            MaterialTransport& out, std::span<RegionMoments> shares) {
   const TransportRegion& transported = transport.regions()[j];
   const auto n_materials = static_cast<std::size_t>(out.interfaces.n_materials);
   const double sign = transported.swept.volume > 0.0 ? 1.0 : -1.0;
   const RegionMoments region = scaled(transported.swept, sign);  // oriented as leaving the donor
   const std::int64_t donor = transported.donor() >= 0 ? transported.donor() : transported.receiver();
   const MaterialInterfaces& interfaces = out.interfaces;
-  const int cuts = interfaces.cuts(donor);
-  if (cuts == 0) {
-    shares[static_cast<std::size_t>(interfaces.material(donor, 0))] = region;
+  const Mesh& mesh = transport.before();
+  const std::int64_t a = mesh.global_node(transported.element, transported.local);
+  const std::int64_t b = mesh.global_node(transported.element, mesh.next(transported.element, transported.local));
+  std::vector<std::int64_t>& neighbourhood = out.corner.neighbourhood;
+  edge_neighbourhood(mesh, a, b, neighbourhood);
+  int material = 0;
+  if (uniform_neighbourhood(interfaces, neighbourhood, material)) {
+    shares[static_cast<std::size_t>(material)] = region;
     return;
   }
   const SweptRegion swept = transport.geometry(j);
-  const std::span<RegionMoments> slots(out.slot_moments.data(), static_cast<std::size_t>(cuts));
-  for (RegionMoments& slot : slots) slot = {};
-  add_truncation_volumes(swept, interfaces, donor, slots, out.clip_buffer);
-  RegionMoments rest = region;
-  for (int s = 0; s < cuts; ++s) {
-    const RegionMoments& slot = slots[static_cast<std::size_t>(s)];
-    const RegionMoments share{sign * slot.volume, sign * (slot.first_moment + slot.volume * swept.origin)};
-    shares[static_cast<std::size_t>(interfaces.material(donor, s))] = share;
-    rest = {rest.volume - share.volume, rest.first_moment - share.first_moment};
+  const int cuts = interfaces.cuts(donor);
+  if (transported.donor() >= 0 && region_in_convex_element(swept, mesh, donor, out.corner)) {
+    if (cuts == 0) {
+      shares[static_cast<std::size_t>(interfaces.material(donor, 0))] = region;
+      return;
+    }
+    const std::span<RegionMoments> slots(out.slot_moments.data(), static_cast<std::size_t>(cuts));
+    for (RegionMoments& slot : slots) slot = {};
+    add_truncation_volumes(swept, interfaces, donor, slots, out.clip_buffer);
+    RegionMoments rest = region;
+    for (int s = 0; s < cuts; ++s) {
+      const RegionMoments& slot = slots[static_cast<std::size_t>(s)];
+      const RegionMoments share{sign * slot.volume, sign * (slot.first_moment + slot.volume * swept.origin)};
+      shares[static_cast<std::size_t>(interfaces.material(donor, s))] = share;
+      rest = {rest.volume - share.volume, rest.first_moment - share.first_moment};
+    }
+    shares[static_cast<std::size_t>(interfaces.material(donor, cuts))] = rest;
+  } else {
+    add_corner_material_moments(swept, mesh, interfaces, neighbourhood, donor, shares, out.corner);
+    for (RegionMoments& share : shares) {
+      share = {sign * share.volume, sign * (share.first_moment + share.volume * swept.origin)};
+    }
   }
-  shares[static_cast<std::size_t>(interfaces.material(donor, cuts))] = rest;
   bound_region_shares(shares, region, &fractions[static_cast<std::size_t>(donor) * n_materials]);
 }
 

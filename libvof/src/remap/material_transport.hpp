@@ -1,7 +1,7 @@
 // Material transport volumes and the volume fraction update of a remap step
 // (Sect. 5.4, eq. (73), Alg. 6 lines 10-13): truncation volumes of every
-// edge's swept region with the donor's material regions (nested dissection
-// on x-), bounded so that no material leaves a donor it is not in or in
+// edge's swept region with the material regions (nested dissection on x-)
+// of the elements it covers (corner_transport.hpp), bounded so that no material leaves a donor it is not in or in
 // larger amount than the donor has (holding plus inflow), then eq. (73) and
 // the repair of the
 // round-off overshoot of f+ (fraction_repair.hpp).
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "reconstruct/material_interfaces.hpp"
+#include "remap/corner_transport.hpp"
 #include "remap/swept_region.hpp"
 #include "remap/transport.hpp"
 
@@ -41,6 +42,7 @@ struct MaterialTransport {
 
   // Scratch, reused.
   MaterialInterfaces interfaces;
+  CornerScratch corner;
   std::vector<Vec2> clip_buffer;
   std::vector<RegionMoments> slot_moments;
   std::vector<double> leaving;         ///< n_el * n_materials, volumes leaving the element

@@ -112,6 +112,41 @@ void add_through_corrections(const Transport& transport, const MaterialTransport
   }
 }
 
+// A node the step empties (M^+ <= 0, its elements' material gone, as a
+// sliver of heavy material leaving for void) cannot hold the momentum left on
+// it, M^- v^- + Delta P, which the mass fluxes carry at element velocities,
+// not at the node's. That momentum goes to the nodes of its elements that
+// keep mass, in proportion to their mass (one velocity increment for all),
+// so that the step conserves momentum; if none keeps mass it is lost (the
+// whole neighbourhood is void).
+void give_away_emptied_momentum(const Mesh& mesh, std::span<const double> node_mass,
+                                std::span<const double> mass_after, std::span<const Vec2> momentum_change,
+                                std::span<const double> velocity, std::span<double> new_velocity) {
+  std::vector<std::int64_t> receivers;
+  for (std::int64_t x = 0; x < mesh.n_nodes(); ++x) {
+    const auto i = static_cast<std::size_t>(x);
+    if (mass_after[i] > 0.0) continue;
+    const Vec2 left = node_mass[i] * Vec2{velocity[2 * i], velocity[2 * i + 1]} + momentum_change[i];
+    if (left.x == 0.0 && left.y == 0.0) continue;
+    receivers.clear();
+    double mass = 0.0;
+    for (const std::int64_t e : mesh.node_elements(x)) {
+      for (int I = 0; I < mesh.element_size(e); ++I) {
+        const std::int64_t y = mesh.global_node(e, I);
+        if (mass_after[static_cast<std::size_t>(y)] <= 0.0) continue;
+        if (std::find(receivers.begin(), receivers.end(), y) != receivers.end()) continue;
+        receivers.push_back(y);
+        mass += mass_after[static_cast<std::size_t>(y)];
+      }
+    }
+    for (const std::int64_t y : receivers) {
+      const auto j = static_cast<std::size_t>(y);
+      new_velocity[2 * j] += left.x / mass;
+      new_velocity[2 * j + 1] += left.y / mass;
+    }
+  }
+}
+
 }  // namespace
 
 void remap_nodal_velocity(const Transport& transport, const MaterialTransport& materials,
@@ -184,18 +219,18 @@ void remap_nodal_velocity(const Transport& transport, const MaterialTransport& m
   }
   // v^+ = (M^- v^- + Delta P) / (M^- + Delta M), written as an increment so
   // that a step without fluxes returns v^- exactly.
+  std::vector<double> mass_after(n_np);
   for (std::size_t x = 0; x < n_np; ++x) {
-    const double mass_after = node_mass[x] + node_mass_change[x];
+    mass_after[x] = node_mass[x] + node_mass_change[x];
     const Vec2 v{velocity[2 * x], velocity[2 * x + 1]};
-    if (mass_after > 0.0) {
-      const Vec2 dv = (1.0 / mass_after) * (node_momentum_change[x] - node_mass_change[x] * v);
-      new_velocity[2 * x] = v.x + dv.x;
-      new_velocity[2 * x + 1] = v.y + dv.y;
-    } else {  // no mass: keep the velocity
-      new_velocity[2 * x] = v.x;
-      new_velocity[2 * x + 1] = v.y;
-    }
-    if (!new_node_masses.empty()) new_node_masses[x] = std::max(0.0, mass_after);  // round-off below 0
+    Vec2 v_new = v;  // no mass: keep the velocity
+    if (mass_after[x] > 0.0) v_new = v + (1.0 / mass_after[x]) * (node_momentum_change[x] - node_mass_change[x] * v);
+    new_velocity[2 * x] = v_new.x;
+    new_velocity[2 * x + 1] = v_new.y;
+  }
+  give_away_emptied_momentum(mesh, node_mass, mass_after, node_momentum_change, velocity, new_velocity);
+  if (!new_node_masses.empty()) {
+    for (std::size_t x = 0; x < n_np; ++x) new_node_masses[x] = std::max(0.0, mass_after[x]);  // round-off below 0
   }
 }
 

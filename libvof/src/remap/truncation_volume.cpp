@@ -56,6 +56,36 @@ int split_convex(const Vec2* vertices, int n, Vec2 normal, double d, RegionMomen
 
 }  // namespace
 
+RegionMoments polygon_moments(const Vec2* vertices, int n) {
+  double twice_area = 0.0;
+  Vec2 six_moment;
+  Vec2 previous = vertices[n - 1];
+  for (int i = 0; i < n; ++i) {
+    const double c = cross(previous, vertices[i]);
+    twice_area += c;
+    six_moment = six_moment + c * (previous + vertices[i]);
+    previous = vertices[i];
+  }
+  return {0.5 * twice_area, (1.0 / 6.0) * six_moment};
+}
+
+void add_slot_moments(Vec2* polygon, int n, Vec2* spare, Vec2 origin, const MaterialInterfaces& interfaces,
+                      std::int64_t element, std::span<RegionMoments> slot_moments) {
+  const int cuts = interfaces.cuts(element);
+  Vec2* remaining = polygon;
+  Vec2* next = spare;
+  for (int s = 0; s < cuts && n >= 3; ++s) {
+    const Vec2 normal = interfaces.normal(element, s);
+    const double d = interfaces.line_constant(element, s) - dot(normal, origin);
+    n = split_convex(remaining, n, normal, d, slot_moments[static_cast<std::size_t>(s)], next);
+    std::swap(remaining, next);
+  }
+  if (n < 3) return;
+  const RegionMoments last = polygon_moments(remaining, n);
+  RegionMoments& slot = slot_moments[static_cast<std::size_t>(cuts)];
+  slot = {slot.volume + last.volume, slot.first_moment + last.first_moment};
+}
+
 void add_truncation_volumes(const SweptRegion& region, const MaterialInterfaces& interfaces, std::int64_t donor,
                             std::span<RegionMoments> slot_moments, std::span<Vec2> buffer) {
   const int cuts = interfaces.cuts(donor);

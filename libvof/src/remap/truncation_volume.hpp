@@ -26,4 +26,16 @@ namespace vof {
 void add_truncation_volumes(const SweptRegion& region, const MaterialInterfaces& interfaces, std::int64_t donor,
                             std::span<RegionMoments> slot_moments, std::span<Vec2> buffer);
 
+/// Adds to slot_moments[s] for every slot s = 0 .. cuts(element), the last
+/// one included, the signed volume and first moment of the part of a convex
+/// polygon in the region of slot s of `element`. The polygon's n >= 3
+/// vertices are relative to `origin` (so are the moments); it is consumed,
+/// and `spare` is scratch: both hold n + cuts(element) + 1 vertices.
+void add_slot_moments(Vec2* polygon, int n, Vec2* spare, Vec2 origin, const MaterialInterfaces& interfaces,
+                      std::int64_t element, std::span<RegionMoments> slot_moments);
+
+/// Signed volume and first moment of the polygon (vertices, n) by Green's
+/// theorem.
+RegionMoments polygon_moments(const Vec2* vertices, int n);
+
 }  // namespace vof

@@ -715,11 +715,14 @@ VOF_API vof_status vof_reconstruct_materials(
  *      volume is conserved to round-off; checks the CFL condition (74);
  *   3. vof_transport_materials reconstructs the interfaces on x- (nested
  *      dissection) and computes every material transport volume as the
- *      intersection of the swept region with the donor's material region
- *      (truncation volume; the donor is the element the edge leaves, lines
- *      5-12 of Alg. 6; where the edge turns, so that its old and new
- *      positions cross, each of the two lobes of its swept region has its
- *      own donor), then f+ by eq. (73);
+ *      intersection of the swept region with the material regions of the
+ *      elements it covers on x- (truncation volumes with corner transport:
+ *      the part of the region in a corner neighbour of the donor takes that
+ *      neighbour's material, so a straight interface reconstructed exactly
+ *      moves exactly in any direction); the volume is moved from the donor,
+ *      the element the edge leaves (lines 5-12 of Alg. 6; where the edge
+ *      turns, so that its old and new positions cross, each of the two lobes
+ *      of its swept region has its own donor), then f+ by eq. (73);
  *   4. the vof_transport_remap_* functions move other element fields and the
  *      nodal velocity with those same transport volumes.
  *
@@ -727,8 +730,11 @@ VOF_API vof_status vof_reconstruct_materials(
  *
  * Domain boundary: a boundary edge's swept region exchanges volume with the
  * outside. Leaving volume leaves the domain; entering volume carries the
- * state of the element itself (the zero-gradient ghost: its material regions,
- * interfaces extended, and its field values). Both are reported by
+ * state of the element itself (the zero-gradient ghost: its field values,
+ * and for the materials the mirror images of the boundary elements next to
+ * it, each with its element's material regions, interfaces extended, which
+ * tile the outside of a straight boundary; what they do not cover, outside
+ * a corner of the domain, takes the element's own material regions). Both are reported by
  * vof_transport_boundary_volumes so that conservation can be audited; with
  * boundary nodes that stay on a straight boundary they are zero.
  *
@@ -919,7 +925,8 @@ VOF_API vof_status vof_transport_remap_field(const vof_transport *transport,
  * shared among the element's nodes in the same proportions, as is the mass
  * change, so that node masses on x+ are not negative. Total momentum is conserved to round-off, a uniform velocity stays
  * uniform, and a step with x+ = x- changes nothing. Nodes left without mass
- * keep their velocity. Call vof_transport_materials first.
+ * keep their velocity; the momentum left on such a node goes to the nodes
+ * of its elements that keep mass, in proportion to their mass. Call vof_transport_materials first.
  * @param[in] densities n_elements * n_materials material densities on x-
  * @param[in] velocity 2 * n_nodes nodal velocities on x-
  * @param[out] new_velocity 2 * n_nodes (may alias velocity)

@@ -4,7 +4,8 @@
 // elements where a corner area is negative), element mass fluxes carrying
 // the donor's mass-averaged velocity (material passing through the donor:
 // its inflow's, flow_through.hpp), and the element increments of mass and
-// momentum shared among its nodes in the same proportions.
+// momentum shared among its nodes in the same proportions. A node the step
+// empties gives the momentum left on it to its neighbours that keep mass.
 #pragma once
 
 #include <span>

@@ -453,6 +453,13 @@ module vof
       real(c_double), intent(out) :: material_volumes(*)
       integer(c_int) :: status
     end function
+    function vof_transport_unplaced_volumes(transport, material_volumes) &
+        bind(C, name="vof_transport_unplaced_volumes") result(status)
+      import :: c_int, c_double, c_ptr
+      type(c_ptr), value :: transport
+      real(c_double), intent(out) :: material_volumes(*)
+      integer(c_int) :: status
+    end function
     function vof_transport_remap_material_field(transport, material, n_components, density, values, order, &
         new_values) bind(C, name="vof_transport_remap_material_field") result(status)
       import :: c_int, c_int32_t, c_double, c_ptr

@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(vof_consumers LANGUAGES C Fortran)
 
-find_package(vof 0.1 CONFIG REQUIRED)
+find_package(vof 0.2 CONFIG REQUIRED)
 find_package(mixture 0.1 CONFIG REQUIRED)
 enable_testing()
 # libm for the C programs' exp, log, pow (part of libc on some systems).

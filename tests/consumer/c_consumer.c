@@ -104,12 +104,47 @@ static void topology(void) {
         "inverted element rejected");
 }
 
+#if VOF_VERSION_AT_LEAST(0, 2, 0)
+/* One remap step (functions of 0.2.0): the nodes of the middle edge of two
+ * unit squares slide by 0.25 along the boundary into element 1, whose left
+ * half is material 0 (interface x = 1.5): element 0 takes 0.25 of material 0
+ * (f+ = 1), element 1 keeps 0.25 of its 0.75 (f+ = 1/3). The transport
+ * keeps its meshes alive after their handles are destroyed. */
+static void remap_step(void) {
+  const double xy[12] = {0, 0, 1, 0, 2, 0, 0, 1, 1, 1, 2, 1};
+  const double moved_xy[12] = {0, 0, 1.25, 0, 2, 0, 0, 1, 1.25, 1, 2, 1};
+  const int64_t offsets[3] = {0, 4, 8};
+  const int64_t nodes[8] = {0, 1, 4, 3, 1, 2, 5, 4};
+  const double fractions[4] = {1.0, 0.0, 0.5, 0.5};
+  double new_fractions[4] = {-1, -1, -1, -1}, repaired = -1, unplaced[2] = {-1, -1};
+  vof_mesh *before = NULL, *after = NULL;
+  vof_transport *transport = NULL;
+  check(vof_mesh_create(6, xy, 2, 2, offsets, nodes, 0, &before) == VOF_SUCCESS &&
+            vof_mesh_create_moved(before, moved_xy, &after) == VOF_SUCCESS &&
+            vof_transport_create(before, after, 1.0, &transport) == VOF_SUCCESS,
+        "transport create");
+  vof_mesh_destroy(&before);
+  vof_mesh_destroy(&after);
+  check(vof_transport_materials(transport, 2, fractions, VOF_INTERFACE_YOUNGS, NULL, new_fractions, &repaired) ==
+                VOF_SUCCESS &&
+            new_fractions[0] == 1.0 && fabs(new_fractions[2] - 1.0 / 3.0) < 1e-15 && repaired == 0.0,
+        "transport materials, eq. (73)");
+  check(vof_transport_unplaced_volumes(transport, unplaced) == VOF_SUCCESS && fabs(unplaced[0]) < 1e-16 &&
+            fabs(unplaced[1]) < 1e-16,
+        "nothing left unplaced by the repair");
+  vof_transport_destroy(&transport);
+}
+#endif
+
 int main(void) {
   check(vof_version_number() == VOF_VERSION_NUMBER, "vof header and library versions agree");
   check(mixture_version_number() == MIXTURE_VERSION_NUMBER, "mixture header and library versions agree");
   check(strcmp(mixture_status_string(MIXTURE_SUCCESS), "success") == 0, "mixture status string");
   geometry();
   topology();
+#if VOF_VERSION_AT_LEAST(0, 2, 0)
+  remap_step();
+#endif
   linear_elastic_material();
   hypoplastic_material();
   element_mixture();

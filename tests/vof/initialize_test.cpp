@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "geometry/disk_area.hpp"
@@ -160,6 +161,22 @@ TEST(InitialFractions, ImplicitCircleConvergesToTheExactFractions) {
     EXPECT_LE(worst, 2.0 * estimate) << "tolerance " << tolerance;
     std::printf("tolerance %.0e: achieved %.3e, estimate %.3e\n", tolerance, worst, estimate);
   }
+}
+
+// Coordinates near the double range overflow the element areas (1e400):
+// an error naming the element, never a non-finite fraction, and the output
+// untouched (it was written element by element).
+TEST(InitialFractions, OverflowingAreasAreAnErrorAndTouchNothing) {
+  CartesianMesh m(2, 0.0, 1e200);
+  ASSERT_NE(m.mesh, nullptr);
+  std::vector<double> f(4, -1.0);
+  const double c[2] = {1e200, 1e200}, axes[2] = {1e200, 5e199};
+  EXPECT_EQ(vof_mesh_volume_fractions_disk(m.mesh, c, 1e200, f.data()), VOF_ERROR_NOT_FINITE);
+  EXPECT_NE(std::string(vof_last_error_message()).find("element 0"), std::string::npos) << vof_last_error_message();
+  EXPECT_EQ(vof_mesh_volume_fractions_ellipse(m.mesh, c, axes, 0.0, f.data()), VOF_ERROR_NOT_FINITE);
+  const double square[8] = {0, 0, 1e200, 0, 1e200, 1e200, 0, 1e200};
+  EXPECT_EQ(vof_mesh_volume_fractions_polygon(m.mesh, 4, square, f.data()), VOF_ERROR_NOT_FINITE);
+  EXPECT_EQ(f, std::vector<double>(4, -1.0));
 }
 
 TEST(InitialFractions, CApiErrors) {

@@ -182,6 +182,11 @@ void check_conservation(int n_materials) {
     std::vector<double> boundary(static_cast<std::size_t>(n_materials), 1.0);
     ASSERT_EQ(vof_transport_boundary_volumes(t.transport, boundary.data()), VOF_SUCCESS);
     for (const double b : boundary) EXPECT_EQ(b, 0.0);
+    std::vector<double> unplaced(static_cast<std::size_t>(n_materials), 1.0);
+    ASSERT_EQ(vof_transport_unplaced_volumes(t.transport, unplaced.data()), VOF_SUCCESS);
+    for (int k = 0; k < n_materials; ++k) {
+      EXPECT_LE(std::abs(unplaced[static_cast<std::size_t>(k)]), 1e-15 * initial[static_cast<std::size_t>(k)]);
+    }
   }
   EXPECT_LT(total_repaired, 1e-12);
 }

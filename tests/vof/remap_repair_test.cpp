@@ -4,6 +4,7 @@
 // renormalised.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "remap/fraction_repair.hpp"
@@ -28,8 +29,8 @@ TEST(FractionRepair, MovesDeficitAndExcessToNeighboursConservatively) {
   // Element 1 has material 0 at -1e-15 (deficit) and material 1 at
   // 1 + 1e-15 (excess); its neighbours hold both materials.
   const std::vector<double> material_volumes{0.5, 0.5, -1e-15, 1.0 + 1e-15, 0.25, 0.75};
-  std::vector<double> f(6);
-  const double repaired = vof::repair_fractions(mesh, volumes_after, 2, material_volumes, f);
+  std::vector<double> f(6), unplaced(2, -1.0);
+  const double repaired = vof::repair_fractions(mesh, volumes_after, 2, material_volumes, f, unplaced);
   const double excess = (1.0 + 1e-15) - 1.0;  // as represented
   EXPECT_NEAR(repaired, 1e-15 + excess, 1e-30);
   for (int e = 0; e < 3; ++e) {
@@ -50,15 +51,32 @@ TEST(FractionRepair, MovesDeficitAndExcessToNeighboursConservatively) {
   }
   EXPECT_NEAR(total0, 0.5 - 1e-15 + 0.25, 2e-16);
   EXPECT_NEAR(total1, 0.5 + (1.0 + 1e-15) + 0.75, 1e-15);
+  EXPECT_LE(std::abs(unplaced[0]), 3e-16);  // placed, up to round-off
+  EXPECT_LE(std::abs(unplaced[1]), 3e-16);
+}
+
+// Where the neighbours cannot take the overshoot (none holds material 0 to
+// cover the deficit, none has room for the excess of material 1), the repair
+// clamps the element and reports what it could not place.
+TEST(FractionRepair, ReportsWhatTheNeighboursCannotTake) {
+  const vof::Mesh mesh = row_of_three();
+  const std::vector<double> volumes_after{1.0, 1.0, 1.0};
+  const std::vector<double> material_volumes{0.0, 1.0, -1e-3, 1.0 + 1e-3, 0.0, 1.0};
+  std::vector<double> f(6), unplaced(2);
+  EXPECT_EQ(vof::repair_fractions(mesh, volumes_after, 2, material_volumes, f, unplaced), 0.0);
+  EXPECT_EQ(f, (std::vector<double>{0.0, 1.0, 0.0, 1.0, 0.0, 1.0}));
+  EXPECT_NEAR(unplaced[0], -1e-3, 1e-18);  // created: the deficit stayed uncovered
+  EXPECT_NEAR(unplaced[1], 1e-3, 1e-15);   // lost: the excess found no room
 }
 
 TEST(FractionRepair, LeavesValidFractionsAlone) {
   const vof::Mesh mesh = row_of_three();
   const std::vector<double> volumes_after{2.0, 1.0, 0.5};
   const std::vector<double> material_volumes{0.5, 1.5, 1.0, 0.0, 0.125, 0.375};
-  std::vector<double> f(6);
-  EXPECT_EQ(vof::repair_fractions(mesh, volumes_after, 2, material_volumes, f), 0.0);
+  std::vector<double> f(6), unplaced(2, -1.0);
+  EXPECT_EQ(vof::repair_fractions(mesh, volumes_after, 2, material_volumes, f, unplaced), 0.0);
   EXPECT_EQ(f, (std::vector<double>{0.25, 0.75, 1.0, 0.0, 0.25, 0.75}));
+  EXPECT_EQ(unplaced, (std::vector<double>{0.0, 0.0}));
 }
 
 }  // namespace

@@ -36,7 +36,12 @@
  *
  * THREAD SAFETY
  *  - All geometry functions are reentrant. A vof_mesh is immutable after
- *    creation: any number of threads may query the same mesh concurrently.
+ *    creation: any number of threads may query the same mesh concurrently,
+ *    and make transports from it (each transport shares the mesh; the count
+ *    of its owners is atomic).
+ *  - A vof_transport is mutable (vof_transport_update, _materials): one
+ *    thread at a time per transport. Different transports, also of the same
+ *    meshes, may run on different threads concurrently.
  *  - The last-error message is thread-local; it is valid until the next libvof
  *    call on the same thread. Every call sets it (to "" on success).
  */
@@ -515,6 +520,7 @@ VOF_API vof_status vof_mesh_ghost_polygon(const vof_mesh *mesh, int64_t ghost,
  * @param[out] side_fractions 4 per element: bottom, right, top, left (Fig. 4),
  *             the fraction of each edge inside the material; all equal to f
  *             for elements that are not mixed
+ * @since 0.2.0
  */
 VOF_API vof_status vof_reconstruct_youngs_cartesian(
     int64_t nx, int64_t ny, double dx, double dy, const double origin[2],
@@ -538,6 +544,7 @@ VOF_API vof_status vof_reconstruct_youngs_cartesian(
  *            in the mesh's index base
  * @return VOF_ERROR_DEGENERATE_GEOMETRY (naming the element) if the
  *         neighbour centroids of a mixed element do not span the plane
+ * @since 0.2.0
  */
 VOF_API vof_status vof_reconstruct_youngs(const vof_mesh *mesh,
                                           const double *fractions,
@@ -619,6 +626,7 @@ VOF_API vof_status vof_mesh_volume_fractions_implicit(const vof_mesh *mesh,
  * (positioned by exact volume matching in the element) best fits the nine
  * fractions in the L2 norm (the first of equal fits, in the order: column
  * slopes before row slopes, backward, central, forward).
+ * @since 0.2.0
  */
 VOF_API vof_status vof_reconstruct_elvira_cartesian(
     int64_t nx, int64_t ny, double dx, double dy, const double origin[2],
@@ -632,6 +640,7 @@ VOF_API vof_status vof_reconstruct_elvira_cartesian(
  * started from the Youngs-type normal of vof_reconstruct_youngs and iterated
  * to an angle tolerance of 1e-12 rad. Boundary ghosts and halo frontier as in
  * vof_reconstruct_youngs.
+ * @since 0.2.0
  */
 VOF_API vof_status vof_reconstruct_lvira(const vof_mesh *mesh,
                                          const double *fractions,
@@ -693,6 +702,7 @@ typedef enum vof_interface_method {
  *             material it cuts; (0, 0) for s >= n_cuts[e]
  * @param[out] line_constants n_elements * (n_materials - 1): d of cut s
  *             (0 for s >= n_cuts[e])
+ * @since 0.2.0
  */
 VOF_API vof_status vof_reconstruct_materials(
     const vof_mesh *mesh, int32_t n_materials, const double *fractions,
@@ -750,16 +760,21 @@ VOF_API vof_status vof_reconstruct_materials(
  * validated as in vof_mesh_create (inverted or degenerate elements of the
  * moved mesh are VOF_ERROR_INVALID_MESH naming the element).
  * @param[in] node_xy 2 * n_nodes coordinates
+ * @since 0.2.0
  */
 VOF_API vof_status vof_mesh_create_moved(const vof_mesh *mesh,
                                          const double *node_xy,
                                          vof_mesh **moved);
 
-/** @brief Node coordinates of a mesh (2 * n_nodes). */
+/** @brief Node coordinates of a mesh (2 * n_nodes). 
+ * @since 0.2.0
+ */
 VOF_API vof_status vof_mesh_node_coordinates(const vof_mesh *mesh,
                                              double *node_xy);
 
-/** @brief Area V_e of every element (n_elements), eq. (61). */
+/** @brief Area V_e of every element (n_elements), eq. (61). 
+ * @since 0.2.0
+ */
 VOF_API vof_status vof_mesh_element_volumes(const vof_mesh *mesh,
                                             double *volumes);
 
@@ -772,7 +787,9 @@ typedef struct vof_transport vof_transport;
  * @brief Total transport volumes between mesh x- (`before`) and x+ (`after`).
  * The meshes must have the same topology (`after` made from `before`, or
  * both from one mesh, by vof_mesh_create_moved; otherwise
- * VOF_ERROR_INVALID_ARGUMENT). The handles must outlive the transport.
+ * VOF_ERROR_INVALID_ARGUMENT). The transport keeps both meshes alive: their
+ * handles may be destroyed before it (since 0.2.0; before, they had to
+ * outlive it).
  *
  * CFL condition (74): the Courant number of element e is
  *   Co_e = (sum over its edges of max(0, Delta V_{e,I})) / V_e^-,
@@ -783,6 +800,7 @@ typedef struct vof_transport vof_transport;
  * naming the worst element, its Courant number and the limit; no transport
  * is created.
  * @param[in] cfl_limit in (0, 1]
+ * @since 0.2.0
  */
 VOF_API vof_status vof_transport_create(const vof_mesh *before,
                                         const vof_mesh *after,
@@ -796,8 +814,8 @@ VOF_API vof_status vof_transport_create(const vof_mesh *before,
  * transport arrays) instead of allocating it anew: what a time loop calls
  * once per remap step.
  * The meshes may differ in size and topology from the previous step's (they
- * must share theirs, as for vof_transport_create) and must outlive the
- * transport or its next update. The material transport of the previous
+ * must share theirs, as for vof_transport_create); the transport keeps them
+ * alive until its next update or its destruction. The material transport of the previous
  * vof_transport_materials call is dropped.
  * On failure (VOF_ERROR_INVALID_ARGUMENT, VOF_ERROR_NOT_FINITE or
  * VOF_ERROR_CFL_VIOLATION as for vof_transport_create) the transport holds
@@ -807,13 +825,16 @@ VOF_API vof_status vof_transport_create(const vof_mesh *before,
  * leaves the transport unchanged.
  * @param[in,out] transport made by vof_transport_create
  * @param[in] cfl_limit in (0, 1]
+ * @since 0.2.0
  */
 VOF_API vof_status vof_transport_update(vof_transport *transport,
                                         const vof_mesh *before,
                                         const vof_mesh *after,
                                         double cfl_limit);
 
-/** @brief Release a transport; accepts NULL and *transport == NULL. */
+/** @brief Release a transport; accepts NULL and *transport == NULL. 
+ * @since 0.2.0
+ */
 VOF_API vof_status vof_transport_destroy(vof_transport **transport);
 
 /**
@@ -824,6 +845,7 @@ VOF_API vof_status vof_transport_destroy(vof_transport **transport);
  *             Delta V_{e,I} of eq. (73), equal to the area of element e in
  *             x+ up to round-off (may be NULL)
  * @param[out] courant n_elements Courant numbers Co_e (may be NULL)
+ * @since 0.2.0
  */
 VOF_API vof_status vof_transport_volumes(const vof_transport *transport,
                                          double *edge_volumes,
@@ -846,6 +868,7 @@ VOF_API vof_status vof_transport_volumes(const vof_transport *transport,
  * @param[in] method, material_order as for vof_reconstruct_materials
  * @param[out] new_fractions n_elements * n_materials on x+
  * @param[out] repaired_volume total volume moved by the repair (may be NULL)
+ * @since 0.2.0
  */
 VOF_API vof_status vof_transport_materials(vof_transport *transport,
                                            int32_t n_materials,
@@ -859,8 +882,22 @@ VOF_API vof_status vof_transport_materials(vof_transport *transport,
  * @brief Volume exchanged with the outside through the domain boundary in
  * the last vof_transport_materials call, per material (n_materials
  * entries): entering minus leaving.
+ * @since 0.2.0
  */
 VOF_API vof_status vof_transport_boundary_volumes(const vof_transport *transport,
+                                                  double *material_volumes);
+
+/**
+ * @brief Volume the repair of the last vof_transport_materials call could
+ * not place, per material (n_materials entries): the sum over the elements
+ * of the eq. (73) material volume minus f+ V+. Round-off (about 1e-16 of
+ * the material volume) where the neighbours of an overshooting element can
+ * take or give the overshoot; larger where they cannot (no neighbour holds
+ * the material, or none has room), which the repair reports here instead of
+ * dropping silently. Positive: volume lost.
+ * @since 0.2.0
+ */
+VOF_API vof_status vof_transport_unplaced_volumes(const vof_transport *transport,
                                                   double *material_volumes);
 
 /** @brief Accuracy of a field remap. */
@@ -891,6 +928,7 @@ typedef enum vof_remap_order {
  * @param[in] material 0 .. n_materials-1 (in the mesh's index base)
  * @param[in] n_components >= 1: values[e * n_components + c]
  * @param[out] new_values n_elements * n_components on x+
+ * @since 0.2.0
  */
 VOF_API vof_status vof_transport_remap_material_field(
     const vof_transport *transport, int32_t material, int32_t n_components,
@@ -901,6 +939,7 @@ VOF_API vof_status vof_transport_remap_material_field(
  * @brief Conservative remap of a mixture field with the total transport
  * volumes (density as above: NULL for per unit volume, else the mixture
  * density for per unit mass). Needs only vof_transport_create.
+ * @since 0.2.0
  */
 VOF_API vof_status vof_transport_remap_field(const vof_transport *transport,
                                              int32_t n_components,
@@ -931,6 +970,7 @@ VOF_API vof_status vof_transport_remap_field(const vof_transport *transport,
  * @param[in] velocity 2 * n_nodes nodal velocities on x-
  * @param[out] new_velocity 2 * n_nodes (may alias velocity)
  * @param[out] new_node_masses n_nodes node masses on x+ (may be NULL)
+ * @since 0.2.0
  */
 VOF_API vof_status vof_transport_remap_nodal_velocity(
     const vof_transport *transport, const double *densities,

@@ -54,10 +54,10 @@ vof_status vof_mesh_create(int64_t n_nodes, const double* node_xy, int64_t n_ele
     const std::int64_t last = element_offsets[n_elements];
     const std::int64_t n_connectivity = last > index_base ? last - index_base : 0;
     require_array(element_nodes, n_connectivity, "element_nodes");
-    auto handle = std::make_unique<vof_mesh>(vof_mesh{vof::Mesh(
+    auto handle = vof::capi::make_mesh_handle(vof::Mesh(
         std::move(nodes), n_owned_elements,
         {element_offsets, static_cast<std::size_t>(n_elements) + 1},
-        {element_nodes, static_cast<std::size_t>(n_connectivity)}, index_base)});
+        {element_nodes, static_cast<std::size_t>(n_connectivity)}, index_base));
     *mesh = handle.release();
   });
 }
@@ -71,7 +71,7 @@ vof_status vof_mesh_create_moved(const vof_mesh* mesh, const double* node_xy, vo
     // mesh's index base.
     std::vector<vof::Vec2> nodes(static_cast<std::size_t>(m.n_nodes()));
     for (std::size_t x = 0; x < nodes.size(); ++x) nodes[x] = {node_xy[2 * x], node_xy[2 * x + 1]};
-    auto handle = std::make_unique<vof_mesh>(vof_mesh{vof::Mesh(m, std::move(nodes))});
+    auto handle = vof::capi::make_mesh_handle(vof::Mesh(m, std::move(nodes)));
     *moved = handle.release();
   });
 }

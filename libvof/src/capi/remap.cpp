@@ -86,7 +86,8 @@ vof_status vof_transport_create(const vof_mesh* before, const vof_mesh* after, d
     capi::require_pointer(after, "after");
     capi::require_pointer(transport, "transport");
     auto handle = std::make_unique<vof_transport>(
-        vof_transport{vof::Transport(capi::mesh_of(before), capi::mesh_of(after), cfl_limit), {}});
+        vof_transport{vof::Transport(capi::mesh_of(before), capi::mesh_of(after), cfl_limit), {}, true,
+                      before->owner, after->owner});
     *transport = handle.release();
   });
 }
@@ -101,6 +102,8 @@ vof_status vof_transport_update(vof_transport* transport, const vof_mesh* before
     const vof::Mesh& mesh_after = capi::mesh_of(after);
     transport->materials.n_materials = 0;
     transport->valid = false;
+    transport->before = before->owner;
+    transport->after = after->owner;
     transport->transport.update(mesh_before, mesh_after, cfl_limit);
     transport->valid = true;
   });
@@ -174,6 +177,14 @@ vof_status vof_transport_boundary_volumes(const vof_transport* transport, double
     const vof::MaterialTransport& m = capi::materials_of(capi::transport_of(transport));
     capi::require_pointer(material_volumes, "material_volumes");
     std::memcpy(material_volumes, m.boundary_volumes.data(), m.boundary_volumes.size() * sizeof(double));
+  });
+}
+
+vof_status vof_transport_unplaced_volumes(const vof_transport* transport, double* material_volumes) {
+  return capi::guard([&] {
+    const vof::MaterialTransport& m = capi::materials_of(capi::transport_of(transport));
+    capi::require_pointer(material_volumes, "material_volumes");
+    std::memcpy(material_volumes, m.unplaced_volumes.data(), m.unplaced_volumes.size() * sizeof(double));
   });
 }
 

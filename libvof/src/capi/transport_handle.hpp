@@ -2,6 +2,8 @@
 // remap step and, after vof_transport_materials, the material transport.
 #pragma once
 
+#include <memory>
+
 #include "capi/guard.hpp"
 #include "remap/material_transport.hpp"
 #include "remap/transport.hpp"
@@ -11,6 +13,8 @@ struct vof_transport {
   vof::Transport transport;
   vof::MaterialTransport materials;
   bool valid = true;  ///< false after a failed vof_transport_update
+  /// The meshes `transport` refers to, kept alive (capi/mesh_handle.hpp).
+  std::shared_ptr<const vof::Mesh> before, after;
 };
 
 namespace vof::capi {

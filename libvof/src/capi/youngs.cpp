@@ -20,16 +20,20 @@ vof_status vof_reconstruct_youngs_cartesian(int64_t nx, int64_t ny, double dx, d
         nx, ny, dx, dy, origin, fractions,
         {{normals, "normals"}, {line_constants, "line_constants"}, {segments, "segments"},
          {side_fractions, "side_fractions"}});
+    // Every element first, then the outputs (untouched on failure).
+    std::vector<vof::YoungsInterface> result(static_cast<std::size_t>(nx * ny));
     for (int64_t j = 0; j < ny; ++j) {
       for (int64_t i = 0; i < nx; ++i) {
-        const vof::YoungsInterface r = vof::youngs_cartesian_element(in.block, in.fractions, i, j);
-        const int64_t e = i + nx * j;
-        capi::write_interface(e, {r.normal, r.line_constant, r.p0, r.p1}, normals, line_constants, segments);
-        side_fractions[4 * e] = r.side.bottom;
-        side_fractions[4 * e + 1] = r.side.right;
-        side_fractions[4 * e + 2] = r.side.top;
-        side_fractions[4 * e + 3] = r.side.left;
+        result[static_cast<std::size_t>(i + nx * j)] = vof::youngs_cartesian_element(in.block, in.fractions, i, j);
       }
+    }
+    for (int64_t e = 0; e < nx * ny; ++e) {
+      const vof::YoungsInterface& r = result[static_cast<std::size_t>(e)];
+      capi::write_interface(e, {r.normal, r.line_constant, r.p0, r.p1}, normals, line_constants, segments);
+      side_fractions[4 * e] = r.side.bottom;
+      side_fractions[4 * e + 1] = r.side.right;
+      side_fractions[4 * e + 2] = r.side.top;
+      side_fractions[4 * e + 3] = r.side.left;
     }
   });
 }

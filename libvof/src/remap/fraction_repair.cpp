@@ -30,7 +30,8 @@ double exchange_with_neighbours(const Mesh& mesh, std::int64_t e, std::size_t k,
 }  // namespace
 
 double repair_fractions(const Mesh& mesh, std::span<const double> volumes_after, int n_materials,
-                        std::span<const double> material_volumes, std::span<double> fractions) {
+                        std::span<const double> material_volumes, std::span<double> fractions,
+                        std::span<double> unplaced) {
   const auto n_mat = static_cast<std::size_t>(n_materials);
   // The repaired volumes are built in `fractions`, then divided in place.
   std::copy(material_volumes.begin(), material_volumes.end(), fractions.begin());
@@ -65,6 +66,12 @@ double repair_fractions(const Mesh& mesh, std::span<const double> volumes_after,
     }
     if (sum > 0.0 && sum != 1.0) {  // (a division by 1 would change nothing)
       for (std::size_t k = 0; k < n_mat; ++k) fractions[e * n_mat + k] /= sum;
+    }
+  }
+  std::fill(unplaced.begin(), unplaced.end(), 0.0);
+  for (std::size_t e = 0; e < volumes_after.size(); ++e) {
+    for (std::size_t k = 0; k < n_mat; ++k) {
+      unplaced[k] += material_volumes[e * n_mat + k] - fractions[e * n_mat + k] * volumes_after[e];
     }
   }
   return repaired;

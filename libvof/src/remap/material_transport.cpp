@@ -286,8 +286,9 @@ void transport_materials(const Transport& transport, int n_materials, std::span<
     }
   }
   out.fractions_after.resize(out.flux_volumes.size());
+  out.unplaced_volumes.resize(n_mat);
   out.repaired_volume = repair_fractions(transport.after(), transport.volumes_after(), n_materials,
-                                         out.flux_volumes, out.fractions_after);
+                                         out.flux_volumes, out.fractions_after, out.unplaced_volumes);
   out.fractions_before.assign(fractions.begin(), fractions.end());
   out.n_materials = n_materials;
 }

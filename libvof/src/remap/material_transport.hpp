@@ -39,6 +39,7 @@ struct MaterialTransport {
   std::vector<std::int64_t> through_entries;
   std::vector<double> through_parts;
   double repaired_volume = 0.0;
+  std::vector<double> unplaced_volumes;  ///< n_materials, what the repair could not place
 
   // Scratch, reused.
   MaterialInterfaces interfaces;

@@ -163,20 +163,23 @@ TEST(InitialFractions, ImplicitCircleConvergesToTheExactFractions) {
   }
 }
 
-// Coordinates near the double range overflow the element areas (1e400):
-// an error naming the element, never a non-finite fraction, and the output
-// untouched (it was written element by element).
-TEST(InitialFractions, OverflowingAreasAreAnErrorAndTouchNothing) {
-  CartesianMesh m(2, 0.0, 1e200);
+// At the edge of the coordinate range (1e49; beyond 1e50 the mesh is
+// refused, coordinate_range_test.cpp) the fractions are right (at 1e200 the
+// element areas were inf and the fractions 0; at 1e99 the disk areas' chord
+// discriminant overflowed, now an error naming the element).
+TEST(InitialFractions, AtTheEdgeOfTheCoordinateRangeAreExact) {
+  const double h = 1e49;
+  CartesianMesh m(2, 0.0, h);
   ASSERT_NE(m.mesh, nullptr);
   std::vector<double> f(4, -1.0);
-  const double c[2] = {1e200, 1e200}, axes[2] = {1e200, 5e199};
-  EXPECT_EQ(vof_mesh_volume_fractions_disk(m.mesh, c, 1e200, f.data()), VOF_ERROR_NOT_FINITE);
-  EXPECT_NE(std::string(vof_last_error_message()).find("element 0"), std::string::npos) << vof_last_error_message();
-  EXPECT_EQ(vof_mesh_volume_fractions_ellipse(m.mesh, c, axes, 0.0, f.data()), VOF_ERROR_NOT_FINITE);
-  const double square[8] = {0, 0, 1e200, 0, 1e200, 1e200, 0, 1e200};
-  EXPECT_EQ(vof_mesh_volume_fractions_polygon(m.mesh, 4, square, f.data()), VOF_ERROR_NOT_FINITE);
-  EXPECT_EQ(f, std::vector<double>(4, -1.0));
+  const double c[2] = {h, h}, axes[2] = {h, 0.5 * h};
+  ASSERT_EQ(vof_mesh_volume_fractions_disk(m.mesh, c, h, f.data()), VOF_SUCCESS) << vof_last_error_message();
+  for (const double x : f) EXPECT_NEAR(x, pi / 4, 1e-14);
+  ASSERT_EQ(vof_mesh_volume_fractions_ellipse(m.mesh, c, axes, 0.0, f.data()), VOF_SUCCESS);
+  for (const double x : f) EXPECT_NEAR(x, pi / 8, 1e-14);
+  const double square[8] = {0, 0, h, 0, h, h, 0, h};
+  ASSERT_EQ(vof_mesh_volume_fractions_polygon(m.mesh, 4, square, f.data()), VOF_SUCCESS);
+  EXPECT_EQ(f, (std::vector<double>{1.0, 0.0, 0.0, 0.0}));
 }
 
 TEST(InitialFractions, CApiErrors) {

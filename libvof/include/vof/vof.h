@@ -33,6 +33,14 @@
  *    are computed in double precision and carry ordinary rounding error,
  *    relative to the magnitude of the input coordinates.
  *  - NaN or infinite input coordinates are rejected with VOF_ERROR_NOT_FINITE.
+ *  - Coordinates (and radii, semi-axes) must lie within +-1e50: beyond, the
+ *    products of coordinate differences in areas, moments, clipping and the
+ *    disk areas (fourth powers of lengths) would overflow or vanish, so they are rejected with VOF_ERROR_INVALID_ARGUMENT
+ *    naming the argument and the vertex or node (since 0.2.0; before, a
+ *    1e154 square intersected another with area 0). Results that still
+ *    overflow (an area of elements near the limit, remapped field values
+ *    near the double range) are VOF_ERROR_NOT_FINITE naming the element,
+ *    never a success with inf or NaN.
  *
  * THREAD SAFETY
  *  - All geometry functions are reentrant. A vof_mesh is immutable after

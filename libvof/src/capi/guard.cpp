@@ -1,6 +1,7 @@
 #include "capi/guard.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <new>
 
 namespace vof::capi {
@@ -50,12 +51,41 @@ void require_count(std::int64_t n, std::int64_t minimum, const char* name) {
   }
 }
 
+namespace {
+
+// "1e+154" for a magnitude in a message.
+std::string magnitude_text(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", std::abs(x));
+  return text;
+}
+
+std::string beyond_range(double x) {
+  return " has a coordinate of magnitude " + magnitude_text(x) + ", beyond the supported range of +-" +
+         max_coordinate_text + " (areas and moments would overflow)";
+}
+
+}  // namespace
+
 Vec2 read_point(const double* xy, const char* name) {
   require_pointer(xy, name);
   if (!std::isfinite(xy[0]) || !std::isfinite(xy[1])) {
     throw Error(VOF_ERROR_NOT_FINITE, std::string("argument '") + name + "' has a NaN or infinite coordinate");
   }
+  for (int c = 0; c < 2; ++c) {
+    if (!within_coordinate_range(xy[c])) throw Error(VOF_ERROR_INVALID_ARGUMENT, std::string("argument '") + name + "'" + beyond_range(xy[c]));
+  }
   return {xy[0], xy[1]};
+}
+
+void throw_out_of_range_vertex(std::int64_t n, const double* xy, const char* name) {
+  for (std::int64_t i = 0; i < 2 * n; ++i) {
+    if (!within_coordinate_range(xy[i])) {
+      throw Error(VOF_ERROR_INVALID_ARGUMENT,
+                  std::string("argument '") + name + "': vertex " + std::to_string(i / 2) + beyond_range(xy[i]));
+    }
+  }
+  throw Error(VOF_ERROR_INTERNAL, std::string("argument '") + name + "': range check disagrees");
 }
 
 void throw_not_finite_vertex(std::int64_t n, const double* xy, const char* name) {

@@ -3,6 +3,8 @@
 // exception ever crosses into a C or Fortran caller.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/limits.hpp"
 #include "geometry/vec2.hpp"
 #include "vof/vof.h"
 
@@ -62,25 +65,34 @@ void require_count(std::int64_t n, std::int64_t minimum, const char* name);
 /// infinite (the slow path of read_points_into).
 [[noreturn]] void throw_not_finite_vertex(std::int64_t n, const double* xy, const char* name);
 
+/// Throws VOF_ERROR_INVALID_ARGUMENT naming the first vertex of xy with a
+/// coordinate beyond max_coordinate (common/limits.hpp).
+[[noreturn]] void throw_out_of_range_vertex(std::int64_t n, const double* xy, const char* name);
+
 /// Copies n interleaved points into out[0..n-1], throwing
 /// VOF_ERROR_NOT_FINITE (naming the argument and the vertex) on NaN or
-/// infinity. Inline and branch-free on the success path: it sits in front of
-/// every hot geometry kernel.
+/// infinity and VOF_ERROR_INVALID_ARGUMENT beyond max_coordinate. Inline and
+/// branch-free on the success path: it sits in front of every hot geometry
+/// kernel.
 inline void read_points_into(std::int64_t n, const double* xy, const char* name, Vec2* out) {
   require_pointer(xy, name);
   double finite_probe = 0.0;  // x * 0 is NaN exactly when x is NaN or infinite
+  double magnitude = 0.0;
   for (std::int64_t i = 0; i < n; ++i) {
     out[i] = {xy[2 * i], xy[2 * i + 1]};
     finite_probe += xy[2 * i] * 0.0 + xy[2 * i + 1] * 0.0;
+    magnitude = std::max(magnitude, std::max(std::abs(xy[2 * i]), std::abs(xy[2 * i + 1])));
   }
   if (finite_probe != 0.0) throw_not_finite_vertex(n, xy, name);
+  if (!within_coordinate_range(magnitude)) throw_out_of_range_vertex(n, xy, name);
 }
 
 /// Copies n interleaved points, throwing VOF_ERROR_NOT_FINITE (naming the
 /// argument and the vertex) on NaN or infinity.
 std::vector<Vec2> read_points(std::int64_t n, const double* xy, const char* name);
 
-/// Reads one point {x, y}, throwing VOF_ERROR_NOT_FINITE on NaN or infinity.
+/// Reads one point {x, y}, throwing VOF_ERROR_NOT_FINITE on NaN or infinity
+/// and VOF_ERROR_INVALID_ARGUMENT beyond max_coordinate.
 Vec2 read_point(const double* xy, const char* name);
 
 }  // namespace vof::capi

@@ -1,5 +1,6 @@
 // C API of round-region areas and of the initial volume fractions, eq. (68).
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "capi/guard.hpp"
@@ -17,9 +18,12 @@ namespace {
 
 double read_positive(double v, const char* name) {
   if (!std::isfinite(v)) throw Error(VOF_ERROR_NOT_FINITE, std::string("argument '") + name + "' is NaN or infinite");
-  if (!(v > 0.0)) {
-    throw Error(VOF_ERROR_INVALID_ARGUMENT, std::string("argument '") + name + "' is " + std::to_string(v) +
-                                                ", must be positive");
+  if (!(v > 0.0) || v > vof::max_coordinate) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%.6g", v);
+    throw Error(VOF_ERROR_INVALID_ARGUMENT, std::string("argument '") + name + "' is " + value +
+                                                ", must be positive and at most " +
+                                                vof::max_coordinate_text + " (the coordinate range)");
   }
   return v;
 }

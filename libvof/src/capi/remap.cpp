@@ -75,6 +75,22 @@ vof::ElementField read_field(const vof::Mesh& mesh, int32_t n_components, const 
   return field;
 }
 
+// Field values near the double range overflow in the differences and
+// products of the remap (a second-order gradient of 1e308 values): an error
+// naming the element instead of a non-finite result.
+void require_finite_result(std::span<const double> result, std::size_t per_element, const vof::Mesh& mesh,
+                           const char* what) {
+  for (std::size_t i = 0; i < result.size(); ++i) {
+    if (!std::isfinite(result[i])) {
+      throw vof::Error(VOF_ERROR_NOT_FINITE,
+                       std::string("the remapped ") + what + " " +
+                           std::to_string(static_cast<std::int64_t>(i / per_element) + mesh.index_base()) +
+                           " is not finite: the input values are too large for the remap's differences "
+                           "and products");
+    }
+  }
+}
+
 }  // namespace
 
 extern "C" {
@@ -207,6 +223,7 @@ vof_status vof_transport_remap_material_field(const vof_transport* transport, in
     const std::size_t n_values = static_cast<std::size_t>(mesh.n_elements()) * static_cast<std::size_t>(n_components);
     std::vector<double> result(n_values);
     vof::remap_material_field(handle.transport, materials, k, field, remap_order, result);
+    require_finite_result(result, static_cast<std::size_t>(n_components), mesh, "value of element");
     if (n_values > 0) std::memcpy(new_values, result.data(), n_values * sizeof(double));
   });
 }
@@ -221,6 +238,7 @@ vof_status vof_transport_remap_field(const vof_transport* transport, int32_t n_c
     const std::size_t n_values = static_cast<std::size_t>(mesh.n_elements()) * static_cast<std::size_t>(n_components);
     std::vector<double> result(n_values);
     vof::remap_mixture_field(handle.transport, field, remap_order, result);
+    require_finite_result(result, static_cast<std::size_t>(n_components), mesh, "value of element");
     if (n_values > 0) std::memcpy(new_values, result.data(), n_values * sizeof(double));
   });
 }
@@ -250,6 +268,8 @@ vof_status vof_transport_remap_nodal_velocity(const vof_transport* transport, co
     // output is written on failure.
     std::vector<double> result(2 * n_np), masses(new_node_masses != nullptr ? n_np : 0);
     vof::remap_nodal_velocity(handle.transport, materials, rho, v, result, masses);
+    require_finite_result(result, 2, mesh, "velocity of node");
+    require_finite_result(masses, 1, mesh, "mass of node");
     if (n_np > 0) {
       std::memcpy(new_velocity, result.data(), 2 * n_np * sizeof(double));
       if (new_node_masses != nullptr) std::memcpy(new_node_masses, masses.data(), n_np * sizeof(double));

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "common/limits.hpp"
 #include "topology/mesh.hpp"
 #include "topology/mesh_errors.hpp"
 
@@ -19,11 +20,18 @@ using mesh_errors::throw_invalid_mesh;
 // Local node numbers are int32_t in the C API, also after adding the base.
 constexpr std::int64_t max_element_size = std::numeric_limits<std::int32_t>::max() - 1;
 
-void check_finite(const std::vector<Vec2>& nodes, int index_base) {
+// Finite coordinates within the range of common/limits.hpp.
+void check_coordinates(const std::vector<Vec2>& nodes, int index_base) {
   for (std::size_t x = 0; x < nodes.size(); ++x) {
     if (!std::isfinite(nodes[x].x) || !std::isfinite(nodes[x].y)) {
       throw Error(VOF_ERROR_NOT_FINITE, "node " + numbered(static_cast<std::int64_t>(x), index_base) +
                                             " has a NaN or infinite coordinate");
+    }
+    if (!within_coordinate_range(nodes[x].x) || !within_coordinate_range(nodes[x].y)) {
+      throw Error(VOF_ERROR_INVALID_ARGUMENT,
+                  "node " + numbered(static_cast<std::int64_t>(x), index_base) +
+                      " has a coordinate beyond the supported range of +-" + max_coordinate_text +
+                      " (areas and moments would overflow)");
     }
   }
 }
@@ -40,7 +48,7 @@ void check_arguments(const std::vector<Vec2>& nodes, std::int64_t n_owned_elemen
                 "n_owned_elements is " + std::to_string(n_owned_elements) +
                     ", must lie between 0 and n_elements = " + std::to_string(n_elements));
   }
-  check_finite(nodes, index_base);
+  check_coordinates(nodes, index_base);
 }
 
 // Offsets must start at the base and give every element 3 or more nodes.
@@ -120,7 +128,7 @@ Mesh::Mesh(const Mesh& topology, std::vector<Vec2> nodes)
     throw Error(VOF_ERROR_INVALID_ARGUMENT, "the moved mesh has " + std::to_string(nodes_.size()) +
                                                 " nodes, the mesh " + std::to_string(topology.nodes_.size()));
   }
-  check_finite(nodes_, index_base_);
+  check_coordinates(nodes_, index_base_);
   validate_shapes();
 }
 

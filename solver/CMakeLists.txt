@@ -69,7 +69,7 @@ add_library(mmale_ale STATIC
   ale/remap_step.cpp
   ale/interface_segments.cpp)
 target_link_libraries(mmale_ale PUBLIC mmale_fem vof::vof)
-add_library(mmale_cycle STATIC cycle/simulation.cpp)
+add_library(mmale_cycle STATIC cycle/simulation.cpp cycle/field_probe.cpp)
 target_link_libraries(mmale_cycle PUBLIC mmale_ale mmale_fem)
 # --- end remap step ---
 

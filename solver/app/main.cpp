@@ -57,6 +57,10 @@ int main(int argc, char** argv) {
   std::unique_ptr<Simulation> simulation;
   try {
     simulation = std::make_unique<Simulation>(problem);
+    // History columns the reader cannot check (the fields of an
+    // element_field column are known once the materials are): each is
+    // evaluated once on the initial state.
+    for (const HistorySpec& spec : problem.output.history) simulation->history_value(spec);
   } catch (const std::exception& e) {
     log.error(e.what());
     return exit_invalid_case;

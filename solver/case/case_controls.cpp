@@ -1,4 +1,5 @@
 // [time], [newton] and [output] of a case file.
+#include <algorithm>
 #include <cstdio>
 #include <set>
 
@@ -16,6 +17,20 @@ std::string format_count(double n) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", n);
   return text;
+}
+
+// quantity = "element_field": field (a VTU cell field name, checked when the
+// run records it), component (for four-component fields), point.
+void read_element_field_probe(const CaseTable& h, HistorySpec& spec) {
+  spec.field = h.string("field");
+  if (spec.field.empty()) throw h.error_at("field", "must name a VTU cell field, e.g. \"pressure\"");
+  if (h.contains("component")) {
+    const std::vector<std::string> components{"xx", "yy", "zz", "xy"};
+    const std::string c = h.choice("component", components);
+    spec.component = static_cast<int>(std::find(components.begin(), components.end(), c) - components.begin());
+  }
+  const std::vector<double> p = h.numbers("point", 2);
+  spec.point = {p[0], p[1]};
 }
 
 }  // namespace
@@ -93,10 +108,16 @@ void read_output_section(const std::optional<CaseTable>& output, Problem& proble
     for (const HistorySpec& reserved : standard_history(problem))
       if (spec.name == reserved.name)
         throw h.error_at("name", "'" + spec.name + "' is a column every run writes; choose another name");
-    spec.quantity = h.choice("quantity", history_quantities());
-    spec.set = h.string("set");
-    if (!problem.mesh.node_sets.count(spec.set) && !problem.mesh.edge_sets.count(spec.set)) {
-      throw h.error_at("set", "the mesh has no node set or edge set '" + spec.set + "'");
+    std::vector<std::string> quantities = history_quantities();
+    quantities.push_back("element_field");
+    spec.quantity = h.choice("quantity", quantities);
+    if (spec.quantity == "element_field") {
+      read_element_field_probe(h, spec);
+    } else {
+      spec.set = h.string("set");
+      if (!problem.mesh.node_sets.count(spec.set) && !problem.mesh.edge_sets.count(spec.set)) {
+        throw h.error_at("set", "the mesh has no node set or edge set '" + spec.set + "'");
+      }
     }
     h.reject_unknown_keys();
     problem.output.history.push_back(std::move(spec));

@@ -12,6 +12,7 @@
 #include "ale/element_quality.hpp"
 #include "ale/interface_segments.hpp"
 #include "ale/remap_step.hpp"
+#include "cycle/field_probe.hpp"
 #include "fem/error.hpp"
 #include "fem/lagrangian_core.hpp"
 
@@ -105,6 +106,10 @@ std::vector<Field> Simulation::element_fields() const {
 }
 
 double Simulation::history_value(const HistorySpec& spec) const {
+  if (spec.quantity == "element_field") {
+    const Mesh2D& mesh = state_->core.problem().mesh;
+    return element_field_at_point(spec, element_fields(), node_xy(), mesh.element_offsets, mesh.element_nodes);
+  }
   if (spec.quantity == "quality_min") {
     const Mesh2D& mesh = state_->core.problem().mesh;
     const std::vector<double> q =

@@ -115,8 +115,14 @@ struct TimeControls {
 /// A quantity written to the history CSV at every step.
 struct HistorySpec {
   std::string name;      ///< column name
-  std::string quantity;  ///< "reaction_x", "reaction_y", "displacement_x", ... on a set
+  std::string quantity;  ///< "reaction_x", "reaction_y", "displacement_x", ... on a set, or "element_field"
   std::string set;       ///< node set or edge set
+  /// quantity "element_field": the VTU cell field, its component (0..3 for
+  /// xx, yy, zz, xy; -1 for a one-component field) and the point (fixed in
+  /// space) whose element gives the value.
+  std::string field{};
+  int component = -1;
+  std::array<double, 2> point{};
 };
 
 /// The headline result of a run, printed at its end: value = scale times a

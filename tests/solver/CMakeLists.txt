@@ -46,6 +46,7 @@ fem_unit_test(fem_step_control_test)
 fem_unit_test(fem_footing_test)
 fem_unit_test(fem_jacobian_test)
 fem_unit_test(ale_remap_test)
+fem_unit_test(field_probe_test)
 # --- end Lagrangian core ---
 
 # --- mmale application ---
@@ -79,13 +80,19 @@ if(TARGET mmale AND Python3_FOUND)
     COMMAND ${expect_exit} 1 "material 'sand': bulk modulus: .*Voigt bound"
             $<TARGET_FILE:mmale> ${CMAKE_CURRENT_SOURCE_DIR}/core_setup_failure.toml --quiet
             --output ${CMAKE_CURRENT_BINARY_DIR}/mmale_cases/core_setup_failure)
+  # An element_field history column naming a field the materials do not
+  # have: an invalid case (exit 1) naming the column and listing the fields.
+  add_test(NAME mmale_unknown_probe_field_is_invalid_case
+    COMMAND ${expect_exit} 1 "history 'u': no element field 'sand.pore_presure' \\(the fields: pressure, stress, .*sand.pore_pressure"
+            $<TARGET_FILE:mmale> ${CMAKE_CURRENT_SOURCE_DIR}/unknown_probe_field.toml --quiet
+            --output ${CMAKE_CURRENT_BINARY_DIR}/mmale_cases/unknown_probe_field)
   # Not a terminal: one plain line per step.
   add_test(NAME mmale_plain_progress_lines
     COMMAND ${expect_exit} 0 "\nstep 1  t = 0.1 s \\(10%\\)  dt = 0.1 s  Newton [0-9]+  ETA [^\n]*\nstep 2  t = 0.2 s"
             $<TARGET_FILE:mmale> ${PROJECT_SOURCE_DIR}/data/cases/hydrostatic_column.toml
             --output ${CMAKE_CURRENT_BINARY_DIR}/mmale_cases/plain_progress)
   set_tests_properties(mmale_help mmale_version mmale_usage_error mmale_rejects_invalid_case mmale_stops_below_dt_min
-    mmale_core_setup_error_is_invalid_case mmale_plain_progress_lines
+    mmale_core_setup_error_is_invalid_case mmale_unknown_probe_field_is_invalid_case mmale_plain_progress_lines
     PROPERTIES LABELS "solver;mmale")
   file(GLOB mmale_example_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/cases/*.toml)
   foreach(case_file ${mmale_example_cases})

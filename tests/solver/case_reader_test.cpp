@@ -183,6 +183,32 @@ TEST(CaseReader, RejectsReferencesToUnknownThings) {
               "a geostatic initial stress needs gravity along -y"));
 }
 
+// [[output.history]] quantity = "element_field": a VTU cell field at a point
+// fixed in space, with the component of a four-component field.
+TEST(CaseReader, ReadsElementFieldColumns) {
+  const std::string probe = "name = \"base_force\"\nquantity = \"element_field\"\nfield = \"stress\"\n"
+                            "component = \"xy\"\npoint = [0.25, 0.5]";
+  const Problem p = read_text("probe.toml", with("name = \"base_force\"\nquantity = \"reaction_y\"\nset = \"bottom\"", probe));
+  ASSERT_EQ(p.output.history.size(), 1u);
+  const HistorySpec& h = p.output.history[0];
+  EXPECT_EQ(h.quantity, "element_field");
+  EXPECT_EQ(h.field, "stress");
+  EXPECT_EQ(h.component, 3);
+  EXPECT_EQ(h.point[0], 0.25);
+  EXPECT_EQ(h.point[1], 0.5);
+  const std::string scalar = "name = \"p\"\nquantity = \"element_field\"\nfield = \"pressure\"\npoint = [1, 2]";
+  EXPECT_EQ(read_text("scalar.toml", with("name = \"base_force\"\nquantity = \"reaction_y\"\nset = \"bottom\"", scalar))
+                .output.history[0].component,
+            -1);
+  EXPECT_TRUE(contains(error_of("component.toml", with("name = \"base_force\"\nquantity = \"reaction_y\"\nset = \"bottom\"",
+                                                       "name = \"s\"\nquantity = \"element_field\"\nfield = \"stress\"\n"
+                                                       "component = \"yx\"\npoint = [0, 0]")),
+                       "output.history[0].component: unknown value 'yx'"));
+  EXPECT_TRUE(contains(error_of("point.toml", with("name = \"base_force\"\nquantity = \"reaction_y\"\nset = \"bottom\"",
+                                                   "name = \"s\"\nquantity = \"element_field\"\nfield = \"pressure\"")),
+                       "point"));
+}
+
 // A case that would run or write without end, or need more memory than any
 // machine, is refused by the reader (and so by --check), naming the key.
 TEST(CaseReader, RejectsRunsWithoutEnd) {

@@ -140,7 +140,17 @@ def saturated_sand_column(out):
         close(cells["stress"][i][1], -rho_sat * g * depth, 0.01, "total vertical stress")
     speed = max(math.hypot(*v[:2]) for v in vtu["point_data"]["velocity"])
     assert speed < 1e-9, f"the column moves: {speed} m/s"
-    close(read_history(os.path.join(out, "history.csv"))["base_force_y"][-1], rho_sat * g * h * b, 1e-6, "base reaction")
+    history = read_history(os.path.join(out, "history.csv"))
+    close(history["base_force_y"][-1], rho_sat * g * h * b, 1e-6, "base reaction")
+    # The element-field columns at points fixed in space: the values of the
+    # elements around y = 2.25 and 7.25 (centroids there) at every record.
+    for u in history["pore_pressure_at_2.25"]:
+        close(u, rho_w * g * (h - 2.25), 0.01, "pore pressure column at y = 2.25")
+    for s in history["stress_yy_at_7.25"]:
+        close(s, -rho_sat * g * (h - 7.25), 0.01, "stress_yy column at y = 7.25")
+    probe = [i for i, cell in enumerate(vtu["cells"]) if abs(centroid(vtu, cell)[1] - 2.25) < 1e-9]
+    assert len(probe) == 1 and history["pore_pressure_at_2.25"][-1] == cells["sand.pore_pressure"][probe[0]], \
+        "the pore pressure column is not the value of the element containing its point"
     return f"pore pressure within {worst_u:.1e} of rho_w g d, effective vertical stress within {worst_s:.1e}"
 
 

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "app/command_line.hpp"
+#include "app/interruption.hpp"
 #include "app/problem_summary.hpp"
 #include "app/run_case.hpp"
 #include "app/run_log.hpp"
@@ -76,7 +77,11 @@ int main(int argc, char** argv) {
     if (output.removed() > 0)
       log.info("removed " + std::to_string(output.removed()) + " result files and temporaries of an earlier run from " +
                command.output_dir);
+    const InterruptionGuard interruptions;
     run_case(problem, *simulation, command.output_dir, log);
+  } catch (const Interrupted& e) {  // SIGINT, SIGTERM: stopped between steps, files complete
+    log.info(e.what());
+    return 128 + e.signal();
   } catch (const std::exception& e) {  // StepFailure, I/O errors
     log.error(e.what());
     return exit_run_failed;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/headline.hpp"
+#include "app/interruption.hpp"
 #include "app/result_files.hpp"
 #include "app/time_loop.hpp"
 #include "fem/simulation.hpp"
@@ -54,7 +55,9 @@ void run_case(const Problem& problem, Simulation& simulation, const std::string&
   for (const HistorySpec& spec : history) columns.push_back(spec.name);
   const std::string stem = std::filesystem::path(problem.case_file).stem().string();
   ResultFiles files(output_dir, stem, columns);
+  double last_output_time = -1.0;
   auto write_output = [&](double time) {
+    last_output_time = time;
     const PolygonMeshView mesh{simulation.node_xy(), problem.mesh.element_offsets, problem.mesh.element_nodes};
     const std::string path = files.write_output(time, mesh, to_data_fields(simulation.node_fields()),
                                                 to_data_fields(simulation.element_fields()));
@@ -106,6 +109,7 @@ void run_case(const Problem& problem, Simulation& simulation, const std::string&
     log.info("step at t = " + number(time) + " s with dt = " + number(dt) + " s failed after " +
              std::to_string(r.newton_iterations) + " Newton iterations: " + r.message + "; retrying with dt / 2");
   };
+  callbacks.stop_requested = [] { return interruption_signal() != 0; };
   TimeLoopSummary summary;
   try {
     summary = run_time_loop(problem.time, start_time, problem.output.interval, callbacks);
@@ -120,6 +124,14 @@ void run_case(const Problem& problem, Simulation& simulation, const std::string&
     throw;
   }
   files.flush_history();
+  if (summary.interrupted) {
+    if (last_output_time != summary.end_time) write_output(summary.end_time);
+    const int signal = interruption_signal();
+    throw Interrupted(std::string("interrupted by ") + signal_name(signal) + " at t = " + number(summary.end_time) +
+                          " s after " + std::to_string(summary.accepted_steps) +
+                          " steps; the output files hold the state of that time",
+                      signal);
+  }
   log.info("finished: t = " + number(summary.end_time) + " s, " + std::to_string(summary.accepted_steps) + " steps (" +
            std::to_string(summary.rejected_steps) + " cut back), " + std::to_string(summary.newton_iterations) +
            " Newton iterations, dt in [" + number(summary.smallest_dt) + ", " + number(summary.largest_dt) + "] s");

@@ -20,6 +20,10 @@ TimeLoopSummary run_time_loop(const TimeControls& controls, double start_time, d
   long next_output = 1;        // index k of the output time start + k * interval
   int easy_streak = 0;
   while (time < controls.end_time) {
+    if (callbacks.stop_requested && callbacks.stop_requested()) {
+      summary.interrupted = true;
+      break;
+    }
     const double output_time = output_interval > 0.0 ? start_time + static_cast<double>(next_output) * output_interval
                                                      : controls.end_time;
     const double target = std::min(output_time, controls.end_time);

@@ -35,6 +35,7 @@ struct TimeLoopSummary {
   double assembly_seconds = 0.0, solve_seconds = 0.0;
   double smallest_dt = 0.0, largest_dt = 0.0;  ///< of the accepted steps
   double end_time = 0.0;
+  bool interrupted = false;  ///< stopped early by stop_requested
 };
 
 struct TimeLoopCallbacks {
@@ -43,6 +44,8 @@ struct TimeLoopCallbacks {
   std::function<void(const AcceptedStep&)> accepted;
   /// A failed attempt at `time` with `dt`; the next attempt uses dt / 2.
   std::function<void(double time, double dt, const StepReport&)> rejected;
+  /// Asked before every attempt: true ends the loop there (interrupted).
+  std::function<bool()> stop_requested;
 };
 
 /// Consecutive easy steps (converged in at most half the allowed Newton

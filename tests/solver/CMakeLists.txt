@@ -86,6 +86,13 @@ if(TARGET mmale AND Python3_FOUND)
     COMMAND ${expect_exit} 1 "history 'u': no element field 'sand.pore_presure' \\(the fields: pressure, stress, .*sand.pore_pressure"
             $<TARGET_FILE:mmale> ${CMAKE_CURRENT_SOURCE_DIR}/unknown_probe_field.toml --quiet
             --output ${CMAKE_CURRENT_BINARY_DIR}/mmale_cases/unknown_probe_field)
+  # SIGTERM and SIGINT stop a run between steps with complete files.
+  foreach(sig SIGTERM SIGINT)
+    add_test(NAME mmale_stops_cleanly_on_${sig}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_interruption.py $<TARGET_FILE:mmale>
+              ${CMAKE_CURRENT_SOURCE_DIR}/long_run.toml ${CMAKE_CURRENT_BINARY_DIR}/mmale_cases/interrupted_${sig} ${sig})
+    set_tests_properties(mmale_stops_cleanly_on_${sig} PROPERTIES LABELS "solver;mmale" TIMEOUT 300)
+  endforeach()
   # Not a terminal: one plain line per step.
   add_test(NAME mmale_plain_progress_lines
     COMMAND ${expect_exit} 0 "\nstep 1  t = 0.1 s \\(10%\\)  dt = 0.1 s  Newton [0-9]+  ETA [^\n]*\nstep 2  t = 0.2 s"

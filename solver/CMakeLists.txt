@@ -78,7 +78,7 @@ target_link_libraries(mmale_cycle PUBLIC mmale_ale mmale_fem)
 # and the time loop, as the library mmale_app (unit-tested without the core),
 # and the executable mmale once the core's library mmale_fem exists.
 find_package(tomlplusplus REQUIRED)
-target_sources(mmale_output PRIVATE output/atomic_file.cpp output/output_directory.cpp output/xml_text.cpp output/pvd_writer.cpp output/vtp_writer.cpp output/history_csv.cpp)
+target_sources(mmale_output PRIVATE output/atomic_file.cpp output/output_directory.cpp output/xml_text.cpp output/pvd_writer.cpp output/vtp_writer.cpp output/history_csv.cpp output/history_plot.cpp)
 # mmale_model: the Problem's own functions (PiecewiseLinear), for the core too.
 add_library(mmale_model STATIC model/problem.cpp)
 target_compile_features(mmale_model PUBLIC cxx_std_20)

@@ -12,6 +12,7 @@
 #include "app/problem_summary.hpp"
 #include "app/run_case.hpp"
 #include "app/run_log.hpp"
+#include "output/history_plot.hpp"
 #include "case/case_error.hpp"
 #include "case/case_reader.hpp"
 #include "output/output_directory.hpp"
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
     // element_field column are known once the materials are): each is
     // evaluated once on the initial state.
     for (const HistorySpec& spec : problem.output.history) simulation->history_value(spec);
+    if (problem.output.plot && !gnuplot_available())
+      throw std::runtime_error("output.plot = true needs gnuplot on the PATH (Debian package gnuplot-nox)");
   } catch (const std::exception& e) {
     log.error(e.what());
     return exit_invalid_case;

@@ -10,6 +10,7 @@
 #include "app/interruption.hpp"
 #include "app/result_files.hpp"
 #include "app/time_loop.hpp"
+#include "output/history_plot.hpp"
 #include "fem/simulation.hpp"
 
 namespace mmale {
@@ -44,6 +45,42 @@ std::string number(double v) {
   s.precision(6);
   s << v;
   return s.str();
+}
+
+// The unit of a history column (per metre of depth in plane strain, of the
+// full ring in axisymmetry); "" where the field's unit is not known here.
+std::string unit_of(const HistorySpec& spec, bool axisymmetric) {
+  const std::string& q = spec.quantity;
+  const std::string per = axisymmetric ? "" : "/m";
+  if (q.starts_with("reaction_")) return "N" + per;
+  if (q.starts_with("displacement_")) return "m";
+  if (q.starts_with("velocity_")) return "m/s";
+  if (q.starts_with("acceleration_")) return "m/s^2";
+  if (q == "mass") return "kg" + per;
+  if (q == "volume") return "m^3" + per;
+  if (q.starts_with("momentum_")) return "kg m/s" + per;
+  if (q != "element_field") return "-";  // quality_min
+  const std::string& f = spec.field;
+  if (f == "pressure" || f == "stress" || f.ends_with(".stress") || f.ends_with("pressure") ||
+      f.find("stress_") != std::string::npos)
+    return "Pa";
+  if (f == "density" || f.ends_with(".density")) return "kg/m^3";
+  if (f.starts_with("volume_fraction_") || f == "quality" || f.ends_with("void_ratio") || f.ends_with("porosity"))
+    return "-";
+  return "";
+}
+
+// [output] plot = true: history.png of every column.
+void plot_columns(const Problem& problem, const std::vector<HistorySpec>& history, const std::string& output_dir,
+                  RunLog& log) {
+  if (!problem.output.plot) return;
+  std::vector<PlotColumn> columns;
+  for (const HistorySpec& spec : history) {
+    const std::string unit = unit_of(spec, problem.geometry == Geometry::axisymmetric);
+    columns.push_back({spec.name, unit.empty() ? spec.name : spec.name + " [" + unit + "]"});
+  }
+  plot_history(output_dir, problem.title, columns);
+  log.info("history plot: " + output_dir + "/history.png");
 }
 
 }  // namespace
@@ -126,6 +163,7 @@ void run_case(const Problem& problem, Simulation& simulation, const std::string&
   files.flush_history();
   if (summary.interrupted) {
     if (last_output_time != summary.end_time) write_output(summary.end_time);
+    plot_columns(problem, history, output_dir, log);
     const int signal = interruption_signal();
     throw Interrupted(std::string("interrupted by ") + signal_name(signal) + " at t = " + number(summary.end_time) +
                           " s after " + std::to_string(summary.accepted_steps) +
@@ -138,6 +176,7 @@ void run_case(const Problem& problem, Simulation& simulation, const std::string&
   log.info("time: " + format_duration(log.elapsed_seconds()) + " wall, " + format_duration(summary.assembly_seconds) +
            " assembly, " + format_duration(summary.solve_seconds) + " linear solves; " + std::to_string(files.n_outputs()) +
            " VTU files, collection " + files.pvd_path());
+  plot_columns(problem, history, output_dir, log);
   if (const auto& headline = problem.output.summary)
     log.info(headline_line(*headline, simulation.history_value({headline->label, headline->quantity, headline->set})));
 }

@@ -96,6 +96,7 @@ void read_output_section(const std::optional<CaseTable>& output, Problem& proble
                                            format_count(problem.time.end_time / problem.output.interval) +
                                            " VTU files, more than " + format_count(max_output_files));
   }
+  problem.output.plot = output->boolean_or("plot", false);
   std::set<std::string> names;
   for (const CaseTable& h : output->array_of_tables("history")) {
     HistorySpec spec;

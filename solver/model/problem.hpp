@@ -162,6 +162,7 @@ struct AleControls {
 
 struct OutputControls {
   double interval = 0.0;  ///< time between VTU files [s]; 0: every step
+  bool plot = false;      ///< history.png of every history column at the end (gnuplot)
   std::vector<HistorySpec> history;
   std::optional<SummarySpec> summary;
 };

@@ -196,6 +196,10 @@ TEST(CaseReader, ReadsElementFieldColumns) {
   EXPECT_EQ(h.component, 3);
   EXPECT_EQ(h.point[0], 0.25);
   EXPECT_EQ(h.point[1], 0.5);
+  EXPECT_FALSE(p.output.plot);
+  EXPECT_TRUE(read_text("plot.toml", with("interval = 0.25", "interval = 0.25\nplot = true")).output.plot);
+  EXPECT_TRUE(contains(error_of("plot_string.toml", with("interval = 0.25", "interval = 0.25\nplot = \"yes\"")),
+                       "output.plot: expected a boolean"));
   const std::string scalar = "name = \"p\"\nquantity = \"element_field\"\nfield = \"pressure\"\npoint = [1, 2]";
   EXPECT_EQ(read_text("scalar.toml", with("name = \"base_force\"\nquantity = \"reaction_y\"\nset = \"bottom\"", scalar))
                 .output.history[0].component,

@@ -151,6 +151,8 @@ def saturated_sand_column(out):
     probe = [i for i, cell in enumerate(vtu["cells"]) if abs(centroid(vtu, cell)[1] - 2.25) < 1e-9]
     assert len(probe) == 1 and history["pore_pressure_at_2.25"][-1] == cells["sand.pore_pressure"][probe[0]], \
         "the pore pressure column is not the value of the element containing its point"
+    with open(os.path.join(out, "history.png"), "rb") as png:  # [output] plot = true
+        assert png.read(8) == b"\x89PNG\r\n\x1a\n", "history.png is not a PNG"
     return f"pore pressure within {worst_u:.1e} of rho_w g d, effective vertical stress within {worst_s:.1e}"
 
 

@@ -131,6 +131,22 @@ TEST(HypoplasticElementDriver, MalformedFilesAreRefusedWithTheLine) {
                         "stage = increments=10 xx=strain:0 yy=strain:-0.01 zz=strain:0 xy=strain:0\n";
   EXPECT_EQ(run("--no-plot '" + bad.string() + "'", output / "bad.log"), 3);
   EXPECT_NE(read(output / "bad.log").find("'e_i0'"), std::string::npos) << read(output / "bad.log");
+  // The standard plot sets: an unknown set, and e - log p' for a model
+  // without a void ratio.
+  std::ofstream(bad) << "model = hypoplastic\nparameter.density = 1500\nparameter.initial_void_ratio = 0.8\n"
+                        "plots = shear\n"
+                        "stage = increments=10 xx=strain:0 yy=strain:-0.01 zz=strain:0 xy=strain:0\n";
+  EXPECT_EQ(run("--no-plot '" + bad.string() + "'", output / "bad.log"), 2);
+  EXPECT_NE(read(output / "bad.log").find("bad.txt:4: plots: unknown set 'shear' (triaxial, compression)"),
+            std::string::npos)
+      << read(output / "bad.log");
+  std::ofstream(bad) << "model = linear_elastic\nparameter.density = 2000\nparameter.young_modulus = 1e7\n"
+                        "parameter.poisson_ratio = 0.3\n"
+                        "plots = compression\n"
+                        "stage = increments=10 xx=strain:0 yy=strain:-0.01 zz=strain:0 xy=strain:0\n";
+  EXPECT_EQ(run("--no-plot '" + bad.string() + "'", output / "bad.log"), 2);
+  EXPECT_NE(read(output / "bad.log").find("plots = compression needs a void ratio"), std::string::npos)
+      << read(output / "bad.log");
 }
 
 TEST(HypoplasticElementDriver, DrawsThePlotsWithGnuplot) {
@@ -140,10 +156,27 @@ TEST(HypoplasticElementDriver, DrawsThePlotsWithGnuplot) {
   ASSERT_EQ(run("--output-dir '" + dir.string() + "' '" + examples + "/undrained_triaxial.txt'", dir / "log"), 0)
       << read(dir / "log");
   for (const char* png : {"undrained_triaxial_q_effective_vs_p_effective.png",
-                          "undrained_triaxial_pore_pressure_vs_eps_yy.png"}) {
+                          "undrained_triaxial_pore_pressure_vs_eps_yy.png",
+                          // plots = triaxial: the standard set of soil mechanics
+                          "undrained_triaxial_q_vs_axial_strain.png",
+                          "undrained_triaxial_excess_pore_pressure_vs_axial_strain.png",
+                          "undrained_triaxial_stress_path.png"}) {
     ASSERT_TRUE(fs::exists(dir / png)) << png;
     EXPECT_GT(fs::file_size(dir / png), 1000u) << png;
   }
+  // Compression-positive axial strain in %, stresses in kPa, and the critical
+  // state line of phi_c = 33.1 deg (the default): M = 6 sin / (3 - sin).
+  const std::string script = read(dir / "undrained_triaxial.gp");
+  EXPECT_NE(script.find("using (-100*column('eps_yy')):(column('q')/1000)"), std::string::npos) << script;
+  const double sin_phi = std::sin(33.1 * std::acos(-1.0) / 180.0);
+  char m[32];
+  std::snprintf(m, sizeof m, "M = %.3f", 6.0 * sin_phi / (3.0 - sin_phi));
+  EXPECT_NE(script.find(m), std::string::npos) << m << "\n" << script;
+  EXPECT_NE(script.find("excess pore pressure du [kPa]"), std::string::npos);
+  ASSERT_EQ(run("--output-dir '" + dir.string() + "' '" + examples + "/oedometer.txt'", dir / "log"), 0)
+      << read(dir / "log");
+  EXPECT_TRUE(fs::exists(dir / "oedometer_void_ratio_vs_mean_stress.png"));
+  EXPECT_NE(read(dir / "oedometer.gp").find("set logscale x"), std::string::npos);
   auto csv = read_csv(dir / "undrained_triaxial.csv");
   EXPECT_GT(*std::max_element(csv["pore_pressure"].begin(), csv["pore_pressure"].end()), 5e4);
 }

@@ -22,16 +22,21 @@ std::vector<std::string> column_names(const Result& result);
 
 void write_csv(const Result& result, std::ostream& out);
 
-/// Throws FormatError naming the plot line if a column does not exist.
+/// Throws FormatError naming the plot line if a column does not exist, or
+/// the file if the standard plot set needs a column the model lacks.
 void check_plot_columns(const TestDescription& test, const Result& result, const std::string& file);
 
 /// True if `gnuplot` runs (found on PATH).
 bool gnuplot_available();
 
 /// Writes <stem>.gp and runs gnuplot on it: one PNG <stem>_<y>_vs_<x>.png
-/// per plot line, from the CSV at csv_path. Returns the PNG paths; throws
-/// RunError if gnuplot fails.
-std::vector<std::string> draw_plots(const TestDescription& test, const std::string& csv_path,
+/// per plot line, and those of the standard set (`plots = triaxial`:
+/// <stem>_q_vs_axial_strain, _volumetric_strain_vs_axial_strain (drained) or
+/// _excess_pore_pressure_vs_axial_strain (undrained), _stress_path with the
+/// critical state line; `plots = compression`: _void_ratio_vs_mean_stress),
+/// from the CSV at csv_path. Returns the PNG paths; throws RunError if
+/// gnuplot fails.
+std::vector<std::string> draw_plots(const TestDescription& test, const Result& result, const std::string& csv_path,
                                     const std::string& stem);
 
 }  // namespace element_test

@@ -98,6 +98,14 @@ bool solve(std::array<std::array<double, 4>, 4> a, std::array<double, 4>& b, int
 Result run_loading_programme(const TestDescription& test, const std::string& file) {
   const Material material(test);
   Result result;
+  int32_t n_parameters = 0;
+  check(mixture_material_parameter_count(material.get(), &n_parameters), "parameter count");
+  for (int32_t i = 0; i < n_parameters; ++i) {
+    const char* name = nullptr;
+    double value = 0.0;
+    check(mixture_material_parameter(material.get(), i, &name, nullptr, nullptr, &value), "parameter");
+    result.parameters.emplace_back(name, value);
+  }
   result.state_variables = state_variables(material.get());
   int32_t size = 0;
   check(mixture_material_state_size(material.get(), &size), "state size");

@@ -9,6 +9,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "test_description.hpp"
@@ -38,6 +39,8 @@ struct Record {
 };
 
 struct Result {
+  /// Every parameter of the material with its value (defaults included).
+  std::vector<std::pair<std::string, double>> parameters;
   std::vector<StateVariable> state_variables;
   std::vector<Record> records;
 };

@@ -63,9 +63,10 @@ int main(int argc, char** argv) {
       return 4;
     }
     std::cout << file << ": " << result.records.size() - 1 << " increments, wrote " << csv_path << "\n";
-    if (plot && !test.plots.empty()) {
+    if (plot && (!test.plots.empty() || test.plot_set != element_test::PlotSet::none)) {
       if (element_test::gnuplot_available()) {
-        for (const std::string& png : element_test::draw_plots(test, csv_path, stem)) std::cout << "wrote " << png << "\n";
+        for (const std::string& png : element_test::draw_plots(test, result, csv_path, stem))
+          std::cout << "wrote " << png << "\n";
       } else {
         std::cout << "gnuplot not found on PATH: PNG plots skipped\n";
       }

@@ -126,8 +126,13 @@ TestDescription parse_test_description(std::istream& in, const std::string& file
       std::string extra;
       if (!(words >> plot.x >> plot.y) || (words >> extra)) where.fail("plot needs two column names: <x> <y>");
       test.plots.push_back(plot);
+    } else if (key == "plots") {
+      if (value == "triaxial") test.plot_set = PlotSet::triaxial;
+      else if (value == "compression") test.plot_set = PlotSet::compression;
+      else where.fail("plots: unknown set '" + value + "' (triaxial, compression)");
     } else {
-      where.fail("unknown key '" + key + "' (title, model, parameter.<name>, stress, state.<name>, stage, plot)");
+      where.fail("unknown key '" + key +
+                 "' (title, model, parameter.<name>, stress, state.<name>, stage, plot, plots)");
     }
   }
   const LineContext end{file, number};

@@ -59,6 +59,10 @@ struct Plot {
   int line = 0;
 };
 
+/// The standard plots of soil mechanics (`plots = ...`): axial direction yy,
+/// compression positive, strains in %, stresses in kPa.
+enum class PlotSet { none, triaxial, compression };
+
 struct TestDescription {
   std::string title;
   std::string model;
@@ -67,6 +71,7 @@ struct TestDescription {
   std::vector<StateValue> state;
   std::vector<Stage> stages;
   std::vector<Plot> plots;
+  PlotSet plot_set = PlotSet::none;
 };
 
 /// Parses a test description; `file` names the source in messages. Throws

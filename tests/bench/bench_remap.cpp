@@ -11,9 +11,11 @@
 //
 //   taskset -c 1 build/tests/bench/bench_remap [--sizes 64,128,256,512,1024]
 //       [--mesh cartesian|perturbed] [--method youngs|lvira] [--min-time 1]
-//       [--advance K]
+//       [--advance K] [--reuse yes]
 // --advance K times the step after K steps of the run instead of the first
 // step (the fractions then carry the round-off residues of earlier steps).
+// --reuse yes re-targets one transport with vof_transport_update (a time
+// loop's path) instead of creating one per step.
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -40,6 +42,7 @@ struct Options {
   std::vector<vof_interface_method> methods;
   double min_time = 1.0;  // seconds of repeated steps per row
   int advance = 0;        // steps of the run before the timed step
+  bool reuse = false;     // one transport re-targeted by vof_transport_update
 };
 
 // Shortest time of the three parts of one step over repeated steps.
@@ -59,9 +62,16 @@ double seconds_since(Clock::time_point start) {
 }
 
 StepTimes time_step(const Mesh &mesh, const std::vector<double> &lagrangian, const std::vector<double> &fractions,
-                    vof_interface_method method, double min_time) {
+                    vof_interface_method method, double min_time, bool reuse) {
   std::vector<double> new_fractions(fractions.size());
   StepTimes times;
+  // --reuse: the time loop's path, one transport re-targeted every step by
+  // vof_transport_update (its storage reused) instead of created anew.
+  vof_transport *kept_raw = nullptr;
+  if (reuse) {
+    vof_check(vof_transport_create(mesh.handle.get(), mesh.handle.get(), 1.0, &kept_raw), "vof_transport_create");
+  }
+  const TransportHandle kept(kept_raw);
   const auto begin = Clock::now();
   while (times.repeats < 3 || seconds_since(begin) < min_time) {
     const double cpu0 = cpu_seconds();
@@ -71,10 +81,15 @@ StepTimes time_step(const Mesh &mesh, const std::vector<double> &lagrangian, con
     const MeshHandle moved(moved_raw);
     const auto t1 = Clock::now();
     vof_transport *transport_raw = nullptr;
-    vof_check(vof_transport_create(moved.get(), mesh.handle.get(), 1.0, &transport_raw), "vof_transport_create");
+    if (reuse) {
+      vof_check(vof_transport_update(kept.get(), moved.get(), mesh.handle.get(), 1.0), "vof_transport_update");
+    } else {
+      vof_check(vof_transport_create(moved.get(), mesh.handle.get(), 1.0, &transport_raw), "vof_transport_create");
+    }
     const TransportHandle transport(transport_raw);
+    vof_transport *step_transport = reuse ? kept.get() : transport.get();
     const auto t2 = Clock::now();
-    vof_check(vof_transport_materials(transport.get(), 2, fractions.data(), method, nullptr, new_fractions.data(),
+    vof_check(vof_transport_materials(step_transport, 2, fractions.data(), method, nullptr, new_fractions.data(),
                                       nullptr),
               "vof_transport_materials");
     const auto t3 = Clock::now();
@@ -128,6 +143,8 @@ Options parse(int argc, char **argv) {
       options.min_time = std::stod(value);
     } else if (arg == "--advance") {
       options.advance = std::stoi(value);
+    } else if (arg == "--reuse") {
+      options.reuse = value == "1" || value == "yes";
     } else {
       throw std::invalid_argument("unknown option '" + arg + "'");
     }
@@ -141,7 +158,8 @@ void run(const Options &options) {
   // The first step of the single vortex (T = 8) at CFL 0.5: the disk
   // R = 0.15 at (0.5, 0.75), every node moved by at most h / 2.
   const Problem problem = make_problem("single-vortex");
-  Table table("Remap step (create_moved + transport_create + transport_materials), single vortex, CFL 0.5, step " +
+  Table table(std::string("Remap step (create_moved + ") + (options.reuse ? "transport_update" : "transport_create") +
+                  " + transport_materials), single vortex, CFL 0.5, step " +
                   cell(static_cast<long long>(options.advance)) + "; ns/element and Melem/s from the CPU time",
               {"mesh", "method", "N", "elements", "mixed", "repeats", "moved[ms]", "transport[ms]", "materials[ms]",
                "step[ms]", "cpu[ms]", "ns/element", "Melem/s"});
@@ -160,7 +178,7 @@ void run(const Options &options) {
         const std::vector<double> lagrangian = lagrangian_nodes(mesh, problem.flow, options.advance * dt, dt, 2);
         long long mixed = 0;
         for (std::size_t e = 0; e < initial.size(); ++e) mixed += fractions[2 * e] > 0 && fractions[2 * e] < 1;
-        const StepTimes t = time_step(mesh, lagrangian, fractions, method, options.min_time);
+        const StepTimes t = time_step(mesh, lagrangian, fractions, method, options.min_time, options.reuse);
         const double elements = static_cast<double>(mesh.n_elements());
         table.add_row({mesh_kind_name(kind), method == VOF_INTERFACE_LVIRA ? "lvira" : "youngs",
                        cell(static_cast<long long>(n)), cell(static_cast<long long>(mesh.n_elements())), cell(mixed),

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "geometry/polygon_area.hpp"
 #include "remap/truncation_volume.hpp"
 #include "vof/vof.h"
 
@@ -190,7 +191,10 @@ void add_corner_material_moments(const SweptRegion& region, const Mesh& mesh, co
                           }
                         });
   RegionMoments whole;
-  for (int t = 0; t < region.n_triangles; ++t) add_scaled(whole, polygon_moments(region.triangles[t], 3), 1.0);
+  for (int t = 0; t < region.n_triangles; ++t) {
+    const PolygonMoments m = polygon_moments(region.triangles[t]);
+    add_scaled(whole, {m.area, m.first_moment}, 1.0);
+  }
   // The rest, region minus its covered parts, cut by the ghost: the whole
   // region's ghost shares minus those of the covered parts (skipped where
   // the rest is round-off).

@@ -44,15 +44,38 @@ bool uniform_neighbourhood(const MaterialInterfaces& interfaces, std::span<const
   return true;
 }
 
+// The shares of a region inside the convex donor: its half-planes are its
+// material regions there (truncation volumes, Alg. 6 line 10), the last
+// material taking the remainder (eq. (71) consistency). `region` is oriented
+// as leaving the donor, `sign` the orientation of `swept`.
+void donor_truncation_shares(const SweptRegion& swept, RegionMoments region, double sign, std::int64_t donor,
+                             MaterialTransport& out, std::span<RegionMoments> shares) {
+  const MaterialInterfaces& interfaces = out.interfaces;
+  const int cuts = interfaces.cuts(donor);
+  if (cuts == 0) {
+    shares[static_cast<std::size_t>(interfaces.material(donor, 0))] = region;
+    return;
+  }
+  const std::span<RegionMoments> slots(out.slot_moments.data(), static_cast<std::size_t>(cuts));
+  for (RegionMoments& slot : slots) slot = {};
+  add_truncation_volumes(swept, interfaces, donor, slots, out.clip_buffer);
+  for (int s = 0; s < cuts; ++s) {
+    const RegionMoments& slot = slots[static_cast<std::size_t>(s)];
+    const RegionMoments share{sign * slot.volume, sign * (slot.first_moment + slot.volume * swept.origin)};
+    shares[static_cast<std::size_t>(interfaces.material(donor, s))] = share;
+    region = {region.volume - share.volume, region.first_moment - share.first_moment};
+  }
+  shares[static_cast<std::size_t>(interfaces.material(donor, cuts))] = region;
+}
+
 // The material shares of region j (volumes moved from donor to receiver, and
 // their first moments): truncation volumes (Alg. 6 line 10) with the
-// material regions of the elements the region covers on x-
-// and of their boundary ghosts (corner_transport.hpp): volume entering
-// through the domain boundary carries the state of the boundary elements
-// next to it, their interfaces extended (the zero-gradient ghost). Where the
-// region lies in the convex donor, the donor's half-planes are its material
-// regions and the last material takes the remainder (eq. (71)
-// consistency).
+// material regions of the elements the region covers on x- and of their
+// boundary ghosts (corner_transport.hpp): volume entering through the domain
+// boundary carries the state of the boundary elements next to it, their
+// interfaces extended (the zero-gradient ghost). Two shortcuts give the same
+// result: a neighbourhood of one material, and a region inside the convex
+// donor (donor_truncation_shares).
 void region_material_shares(const Transport& transport, std::size_t j, std::span<const double> fractions,
                             MaterialTransport& out, std::span<RegionMoments> shares) {
   const TransportRegion& transported = transport.regions()[j];
@@ -60,37 +83,21 @@ void region_material_shares(const Transport& transport, std::size_t j, std::span
   const double sign = transported.swept.volume > 0.0 ? 1.0 : -1.0;
   const RegionMoments region = scaled(transported.swept, sign);  // oriented as leaving the donor
   const std::int64_t donor = transported.donor() >= 0 ? transported.donor() : transported.receiver();
-  const MaterialInterfaces& interfaces = out.interfaces;
   const Mesh& mesh = transport.before();
   const std::int64_t a = mesh.global_node(transported.element, transported.local);
   const std::int64_t b = mesh.global_node(transported.element, mesh.next(transported.element, transported.local));
   std::vector<std::int64_t>& neighbourhood = out.corner.neighbourhood;
   edge_neighbourhood(mesh, a, b, neighbourhood);
   int material = 0;
-  if (uniform_neighbourhood(interfaces, neighbourhood, material)) {
+  if (uniform_neighbourhood(out.interfaces, neighbourhood, material)) {
     shares[static_cast<std::size_t>(material)] = region;
     return;
   }
   const SweptRegion swept = transport.geometry(j);
-  const int cuts = interfaces.cuts(donor);
   if (transported.donor() >= 0 && region_in_convex_element(swept, mesh, donor, out.corner)) {
-    if (cuts == 0) {
-      shares[static_cast<std::size_t>(interfaces.material(donor, 0))] = region;
-      return;
-    }
-    const std::span<RegionMoments> slots(out.slot_moments.data(), static_cast<std::size_t>(cuts));
-    for (RegionMoments& slot : slots) slot = {};
-    add_truncation_volumes(swept, interfaces, donor, slots, out.clip_buffer);
-    RegionMoments rest = region;
-    for (int s = 0; s < cuts; ++s) {
-      const RegionMoments& slot = slots[static_cast<std::size_t>(s)];
-      const RegionMoments share{sign * slot.volume, sign * (slot.first_moment + slot.volume * swept.origin)};
-      shares[static_cast<std::size_t>(interfaces.material(donor, s))] = share;
-      rest = {rest.volume - share.volume, rest.first_moment - share.first_moment};
-    }
-    shares[static_cast<std::size_t>(interfaces.material(donor, cuts))] = rest;
+    donor_truncation_shares(swept, region, sign, donor, out, shares);
   } else {
-    add_corner_material_moments(swept, mesh, interfaces, neighbourhood, donor, shares, out.corner);
+    add_corner_material_moments(swept, mesh, out.interfaces, neighbourhood, donor, shares, out.corner);
     for (RegionMoments& share : shares) {
       share = {sign * share.volume, sign * (share.first_moment + share.volume * swept.origin)};
     }

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "geometry/polygon_area.hpp"
+
 namespace vof {
 namespace {
 
@@ -56,19 +58,6 @@ int split_convex(const Vec2* vertices, int n, Vec2 normal, double d, RegionMomen
 
 }  // namespace
 
-RegionMoments polygon_moments(const Vec2* vertices, int n) {
-  double twice_area = 0.0;
-  Vec2 six_moment;
-  Vec2 previous = vertices[n - 1];
-  for (int i = 0; i < n; ++i) {
-    const double c = cross(previous, vertices[i]);
-    twice_area += c;
-    six_moment = six_moment + c * (previous + vertices[i]);
-    previous = vertices[i];
-  }
-  return {0.5 * twice_area, (1.0 / 6.0) * six_moment};
-}
-
 void add_slot_moments(Vec2* polygon, int n, Vec2* spare, Vec2 origin, const MaterialInterfaces& interfaces,
                       std::int64_t element, std::span<RegionMoments> slot_moments) {
   const int cuts = interfaces.cuts(element);
@@ -81,9 +70,9 @@ void add_slot_moments(Vec2* polygon, int n, Vec2* spare, Vec2 origin, const Mate
     std::swap(remaining, next);
   }
   if (n < 3) return;
-  const RegionMoments last = polygon_moments(remaining, n);
+  const PolygonMoments last = polygon_moments(std::span<const Vec2>(remaining, static_cast<std::size_t>(n)));
   RegionMoments& slot = slot_moments[static_cast<std::size_t>(cuts)];
-  slot = {slot.volume + last.volume, slot.first_moment + last.first_moment};
+  slot = {slot.volume + last.area, slot.first_moment + last.first_moment};
 }
 
 void add_truncation_volumes(const SweptRegion& region, const MaterialInterfaces& interfaces, std::int64_t donor,

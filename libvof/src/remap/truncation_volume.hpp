@@ -34,8 +34,4 @@ void add_truncation_volumes(const SweptRegion& region, const MaterialInterfaces&
 void add_slot_moments(Vec2* polygon, int n, Vec2* spare, Vec2 origin, const MaterialInterfaces& interfaces,
                       std::int64_t element, std::span<RegionMoments> slot_moments);
 
-/// Signed volume and first moment of the polygon (vertices, n) by Green's
-/// theorem.
-RegionMoments polygon_moments(const Vec2* vertices, int n);
-
 }  // namespace vof

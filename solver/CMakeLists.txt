@@ -78,7 +78,8 @@ target_link_libraries(mmale_cycle PUBLIC mmale_ale mmale_fem)
 # and the time loop, as the library mmale_app (unit-tested without the core),
 # and the executable mmale once the core's library mmale_fem exists.
 find_package(tomlplusplus REQUIRED)
-target_sources(mmale_output PRIVATE output/atomic_file.cpp output/output_directory.cpp output/xml_text.cpp output/pvd_writer.cpp output/vtp_writer.cpp output/history_csv.cpp output/history_plot.cpp)
+target_sources(mmale_output PRIVATE output/atomic_file.cpp output/output_directory.cpp output/xml_text.cpp output/pvd_writer.cpp output/vtp_writer.cpp output/history_csv.cpp output/history_plot.cpp
+  output/binary_record.cpp)
 # mmale_model: the Problem's own functions (PiecewiseLinear), for the core too.
 add_library(mmale_model STATIC model/problem.cpp)
 target_compile_features(mmale_model PUBLIC cxx_std_20)
@@ -87,7 +88,8 @@ add_library(mmale_app STATIC
   case/case_table.cpp case/case_reader.cpp case/case_mesh.cpp case/case_materials.cpp
   case/case_conditions.cpp case/case_controls.cpp case/case_ale.cpp case/material_regions.cpp case/material_validation.cpp
   mesh/structured_mesh.cpp mesh/gmsh_reader.cpp mesh/vof_mesh.cpp mesh/box_sets.cpp
-  app/time_loop.cpp app/interruption.cpp app/run_log.cpp app/command_line.cpp app/result_files.cpp app/problem_summary.cpp app/headline.cpp)
+  app/time_loop.cpp app/interruption.cpp app/run_log.cpp app/command_line.cpp app/result_files.cpp app/problem_summary.cpp app/headline.cpp
+  app/checkpoint.cpp)
 target_compile_features(mmale_app PUBLIC cxx_std_20)
 target_include_directories(mmale_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mmale_app PUBLIC mmale_model mmale_output vof::vof mixture::mixture tomlplusplus::tomlplusplus)

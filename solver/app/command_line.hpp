@@ -1,5 +1,5 @@
 // The command line of mmale:
-//   mmale CASE.toml [--output DIR] [--quiet]   run a case
+//   mmale CASE.toml [--output DIR] [--quiet] [--restart FILE]   run a case
 //   mmale --check CASE.toml                    validate a case only
 //   mmale --help | --version
 #pragma once
@@ -20,6 +20,7 @@ struct CommandLine {
   std::string case_path;
   std::string output_dir;  ///< default: the case file's stem in the working directory, "<stem>.out"
   bool quiet = false;
+  std::string restart;  ///< a checkpoint to continue from ("": start at t = 0)
 };
 
 /// Throws UsageError on unknown options, a missing case file argument or

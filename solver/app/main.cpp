@@ -4,9 +4,11 @@
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unistd.h>
 
+#include "app/checkpoint.hpp"
 #include "app/command_line.hpp"
 #include "app/interruption.hpp"
 #include "app/problem_summary.hpp"
@@ -22,6 +24,49 @@
 namespace {
 
 constexpr int exit_invalid_case = 1, exit_usage = 2, exit_run_failed = 3;
+
+// --restart: the checkpoint, checked against the case, restores the
+// simulation's state (throws std::exception with the reason if it cannot).
+mmale::Checkpoint restore_checkpoint(const std::string& path, const mmale::Problem& problem,
+                                     mmale::Simulation& simulation) {
+  using namespace mmale;
+  Checkpoint checkpoint = read_checkpoint(path);
+  check_checkpoint_matches(checkpoint, case_identity(problem, column_names(history_specs(problem))), path);
+  if (checkpoint.loop.time >= problem.time.end_time) {
+    throw std::runtime_error("the checkpoint '" + path + "' is at t = " + std::to_string(checkpoint.loop.time) +
+                             " s, not before time.end = " + std::to_string(problem.time.end_time) +
+                             " s: nothing to continue (raise time.end to extend the run)");
+  }
+  simulation.restore(std::move(checkpoint.simulation));
+  return checkpoint;
+}
+
+// The log's first lines: versions, the problem, what the output directory held.
+void log_start(mmale::RunLog& log, const mmale::Problem& problem, const mmale::OutputDirectory& output,
+               const std::string& output_dir, const std::optional<mmale::Checkpoint>& restart,
+               const std::string& restart_path) {
+  using namespace mmale;
+  log.info(std::string("mmale ") + MMALE_VERSION + " (libvof " + vof_version_string() + ", libmixture " +
+           mixture_version_string() + ")");
+  if (restart) {
+    log.info("restarted from " + restart_path + " (" + restart->written_by + ") at t = " +
+             std::to_string(restart->loop.time) + " s after step " +
+             std::to_string(restart->loop.summary.accepted_steps));
+    int missing = 0;
+    for (const PvdDataSet& d : restart->results.datasets)
+      missing += std::filesystem::exists(output_dir + "/" + d.file) ? 0 : 1;
+    if (missing > 0) {
+      log.info(std::to_string(missing) + " result files of the run before the checkpoint are not in " + output_dir +
+               "; the collection lists them");
+    }
+  }
+  std::string summary = describe_problem(problem);
+  summary.pop_back();  // the log adds the line end
+  log.info(summary);
+  if (output.removed() > 0)
+    log.info("removed " + std::to_string(output.removed()) + " result files and temporaries of an earlier run from " +
+             output_dir);
+}
 
 }  // namespace
 
@@ -69,19 +114,20 @@ int main(int argc, char** argv) {
     log.error(e.what());
     return exit_invalid_case;
   }
+  std::optional<Checkpoint> restart;
   try {
-    const OutputDirectory output(command.output_dir, std::filesystem::path(problem.case_file).stem().string());
-    log.open_file(command.output_dir + "/mmale.log");
-    log.info(std::string("mmale ") + MMALE_VERSION + " (libvof " + vof_version_string() + ", libmixture " +
-             mixture_version_string() + ")");
-    std::string summary = describe_problem(problem);
-    summary.pop_back();  // the log adds the line end
-    log.info(summary);
-    if (output.removed() > 0)
-      log.info("removed " + std::to_string(output.removed()) + " result files and temporaries of an earlier run from " +
-               command.output_dir);
+    if (!command.restart.empty()) restart = restore_checkpoint(command.restart, problem, *simulation);
+  } catch (const std::exception& e) {
+    log.error(e.what());
+    return exit_invalid_case;
+  }
+  try {
+    const OutputDirectory output(command.output_dir, std::filesystem::path(problem.case_file).stem().string(),
+                                 restart ? restart->results.n_outputs : 0);
+    log.open_file(command.output_dir + "/mmale.log", restart.has_value());
+    log_start(log, problem, output, command.output_dir, restart, command.restart);
     const InterruptionGuard interruptions;
-    run_case(problem, *simulation, command.output_dir, log);
+    run_case(problem, *simulation, command.output_dir, log, restart ? &*restart : nullptr);
   } catch (const Interrupted& e) {  // SIGINT, SIGTERM: stopped between steps, files complete
     log.info(e.what());
     return 128 + e.signal();

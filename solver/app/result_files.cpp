@@ -22,6 +22,12 @@ std::string ResultFiles::write_output(double time, const PolygonMeshView& mesh, 
   return path;
 }
 
+void ResultFiles::restore(ResultRecord record) {
+  history_.restore_rows(std::move(record.history_rows));
+  datasets_ = std::move(record.datasets);
+  n_outputs_ = record.n_outputs;
+}
+
 void ResultFiles::write_interfaces(const std::vector<double>& segments, const std::vector<int>& materials) {
   char number[40];
   std::snprintf(number, sizeof number, "_interfaces_%04d.vtp", n_outputs_ - 1);

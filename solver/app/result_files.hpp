@@ -14,6 +14,14 @@
 
 namespace mmale {
 
+/// What a checkpoint holds of the result files: the PVD's entries, the
+/// number of VTU files written, and the history rows.
+struct ResultRecord {
+  std::vector<PvdDataSet> datasets;
+  int n_outputs = 0;
+  std::vector<std::vector<double>> history_rows;
+};
+
 class ResultFiles {
  public:
   ResultFiles(const std::string& directory, const std::string& stem, std::vector<std::string> history_columns);
@@ -27,6 +35,10 @@ class ResultFiles {
   void flush_history() const { history_.flush(); }
   int n_outputs() const { return n_outputs_; }
   std::string pvd_path() const { return directory_ + "/" + stem_ + ".pvd"; }
+  /// The record of the files so far, and a restart's: the next output
+  /// continues its numbering, the PVD and the history continue its entries.
+  ResultRecord record() const { return {datasets_, n_outputs_, history_.rows()}; }
+  void restore(ResultRecord record);
 
  private:
   std::string directory_, stem_;

@@ -7,8 +7,8 @@ namespace mmale {
 
 RunLog::RunLog(bool terminal, bool quiet) : terminal_(terminal), quiet_(quiet) {}
 
-void RunLog::open_file(const std::string& path) {
-  file_.open(path, std::ios::out | std::ios::trunc);
+void RunLog::open_file(const std::string& path, bool append) {
+  file_.open(path, std::ios::out | (append ? std::ios::app : std::ios::trunc));
   if (!file_) throw std::runtime_error("cannot open the log file '" + path + "'");
 }
 

@@ -15,8 +15,9 @@ class RunLog {
  public:
   /// `terminal`: stdout is a terminal (isatty); `quiet`: console errors only.
   RunLog(bool terminal, bool quiet);
-  /// Starts the log file; throws std::runtime_error if it cannot be opened.
-  void open_file(const std::string& path);
+  /// Starts the log file (`append`: after what it holds, for a restart);
+  /// throws std::runtime_error if it cannot be opened.
+  void open_file(const std::string& path, bool append = false);
   void info(const std::string& message);
   void progress(const std::string& message);
   void error(const std::string& message);

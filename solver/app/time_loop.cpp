@@ -12,13 +12,22 @@ constexpr double landing_slack = 1e-9;
 
 }  // namespace
 
-TimeLoopSummary run_time_loop(const TimeControls& controls, double start_time, double output_interval,
-                              const TimeLoopCallbacks& callbacks) {
-  TimeLoopSummary summary;
-  double time = start_time;
-  double dt = controls.dt;     // the nominal step; the step taken may be shorter to land on a target
-  long next_output = 1;        // index k of the output time start + k * interval
-  int easy_streak = 0;
+TimeLoopState initial_time_loop_state(const TimeControls& controls, double start_time) {
+  TimeLoopState state;
+  state.time = start_time;
+  state.dt = controls.dt;
+  return state;
+}
+
+TimeLoopState run_time_loop(const TimeControls& controls, double start_time, double output_interval,
+                            const TimeLoopCallbacks& callbacks, TimeLoopState from) {
+  TimeLoopState state = std::move(from);
+  TimeLoopSummary& summary = state.summary;
+  double& time = state.time;
+  double& dt = state.dt;
+  long& next_output = state.next_output;
+  int& easy_streak = state.easy_streak;
+  summary.interrupted = false;  // a checkpoint of an interrupted run continues
   while (time < controls.end_time) {
     if (callbacks.stop_requested && callbacks.stop_requested()) {
       summary.interrupted = true;
@@ -67,9 +76,11 @@ TimeLoopSummary run_time_loop(const TimeControls& controls, double start_time, d
       dt = std::min(dt * controls.dt_growth, controls.dt_max);
       easy_streak = 0;
     }
+    summary.end_time = time;
+    if (callbacks.committed) callbacks.committed(state);
   }
   summary.end_time = time;
-  return summary;
+  return state;
 }
 
 }  // namespace mmale

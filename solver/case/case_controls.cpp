@@ -1,6 +1,7 @@
 // [time], [newton] and [output] of a case file.
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <set>
 
 #include "case/case_sections.hpp"
@@ -97,6 +98,8 @@ void read_output_section(const std::optional<CaseTable>& output, Problem& proble
                                            " VTU files, more than " + format_count(max_output_files));
   }
   problem.output.plot = output->boolean_or("plot", false);
+  problem.output.checkpoint_interval =
+      static_cast<int>(output->integer_or("checkpoint_interval", 0, 0, std::numeric_limits<int>::max()));
   std::set<std::string> names;
   for (const CaseTable& h : output->array_of_tables("history")) {
     HistorySpec spec;

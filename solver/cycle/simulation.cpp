@@ -119,6 +119,15 @@ double Simulation::history_value(const HistorySpec& spec) const {
   return state_->core.history_value(spec);
 }
 
+SimulationState Simulation::saved_state() const {
+  return {state_->core.state(), state_->accepted_steps, state_->core.stepped()};
+}
+
+void Simulation::restore(SimulationState state) {
+  state_->core.restore(std::move(state.core), state.stepped);
+  state_->accepted_steps = state.accepted_steps;
+}
+
 void Simulation::interfaces(std::vector<double>& segments, std::vector<int>& materials) const {
   const fem::CoreState& s = state_->core.state();
   ale::interface_segments(state_->core.problem(), s.node_xy, s.fractions, s.n_materials, segments, materials);

@@ -236,6 +236,36 @@ CoreState& LagrangianCore::state_for_remap() { return data_->state; }
 const materials::MaterialSet& LagrangianCore::materials() const { return data_->materials; }
 const Problem& LagrangianCore::problem() const { return data_->problem; }
 
+bool LagrangianCore::stepped() const { return data_->stepped; }
+
+void LagrangianCore::restore(CoreState state, bool stepped) {
+  Data& d = *data_;
+  const CoreState& now = d.state;
+  const auto check = [](const char* what, std::size_t have, std::size_t need) {
+    if (have != need) {
+      throw Error(std::string("the checkpoint's ") + what + " has " + std::to_string(have) + " values, the case needs " +
+                  std::to_string(need));
+    }
+  };
+  if (state.n_materials != now.n_materials || state.state_block != now.state_block ||
+      state.state_offset != now.state_offset)
+    throw Error("the checkpoint's material states are laid out for other materials or models than the case's");
+  check("node coordinates", state.node_xy.size(), now.node_xy.size());
+  check("velocity", state.velocity.size(), now.velocity.size());
+  check("acceleration", state.acceleration.size(), now.acceleration.size());
+  check("pressure", state.pressure.size(), now.pressure.size());
+  check("mass", state.mass.size(), now.mass.size());
+  check("volume fractions", state.fractions.size(), now.fractions.size());
+  check("densities", state.densities.size(), now.densities.size());
+  check("bulk moduli", state.bulk_moduli.size(), now.bulk_moduli.size());
+  check("stress", state.stress.size(), now.stress.size());
+  check("material state", state.state.size(), now.state.size());
+  check("nodal residual", state.nodal_residual.size(), now.nodal_residual.size());
+  d.state = std::move(state);
+  d.stepped = stepped;
+  d.update_activity();
+}
+
 void LagrangianCore::state_changed() {
   Data& d = *data_;
   d.state.bulk_moduli = d.material_bulk_moduli(d.state.fractions, d.state.stress, d.state.state);

@@ -48,6 +48,14 @@ class LagrangianCore {
   const materials::MaterialSet& materials() const;
   const Problem& problem() const;
 
+  /// Whether a step was committed (a quasi-static step's predictor depends
+  /// on it), for a checkpoint.
+  bool stepped() const;
+  /// A restart: the committed state of a checkpoint replaces this one.
+  /// Throws mmale::Error if its layout (sizes, materials' state blocks)
+  /// is not this problem's.
+  void restore(CoreState state, bool stepped);
+
   /// For the core's tests: the residual R of the unknowns (free velocities,
   /// then element pressures) at trial values `unknowns` of a step dt from
   /// the committed state (an empty `unknowns` is filled with the step's

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "fem/core_state.hpp"
 #include "model/problem.hpp"
 
 namespace mmale {
@@ -57,6 +58,15 @@ struct Field {
   std::vector<double> values;
 };
 
+/// What a checkpoint holds of a Simulation: the committed state and the
+/// counters that decide the next step (the remap's schedule, the
+/// quasi-static predictor's first step).
+struct SimulationState {
+  fem::CoreState core;
+  int accepted_steps = 0;
+  bool stepped = false;
+};
+
 /// The MMALE cycle of Alg. 1: a Lagrangian step (solver/fem/) and, when
 /// Problem::ale asks for one, the remap step (solver/ale/).
 class Simulation {
@@ -92,6 +102,11 @@ class Simulation {
   /// output: 4 coordinates {x0, y0, x1, y1} per segment and the material
   /// each segment bounds.
   void interfaces(std::vector<double>& segments, std::vector<int>& materials) const;
+
+  /// The state a checkpoint saves, and a restart from one (throws
+  /// mmale::Error if it does not fit the problem).
+  SimulationState saved_state() const;
+  void restore(SimulationState state);
 
  private:
   struct State;

@@ -163,6 +163,9 @@ struct AleControls {
 struct OutputControls {
   double interval = 0.0;  ///< time between VTU files [s]; 0: every step
   bool plot = false;      ///< history.png of every history column at the end (gnuplot)
+  /// Accepted steps between checkpoints (DIR/STEM.checkpoint, also at the
+  /// end of the run); 0: none (SIGINT/SIGTERM still write one).
+  int checkpoint_interval = 0;
   std::vector<HistorySpec> history;
   std::optional<SummarySpec> summary;
 };

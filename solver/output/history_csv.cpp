@@ -19,6 +19,16 @@ void HistoryCsv::add_row(double time, const std::vector<double>& values) {
   rows_.push_back(std::move(row));
 }
 
+void HistoryCsv::restore_rows(std::vector<std::vector<double>> rows) {
+  for (const std::vector<double>& row : rows) {
+    if (row.size() != columns_.size() + 1) {
+      throw std::invalid_argument("history row with " + std::to_string(row.size()) + " values for time and " +
+                                  std::to_string(columns_.size()) + " columns");
+    }
+  }
+  rows_ = std::move(rows);
+}
+
 void HistoryCsv::flush() const {
   write_file_atomically(path_, [this](std::ostream& out) {
     out.precision(17);

@@ -16,6 +16,10 @@ class HistoryCsv {
   /// Rewrites the file; throws std::runtime_error on I/O failure.
   void flush() const;
   std::size_t n_rows() const { return rows_.size(); }
+  /// The rows so far ({time, values...}), and a restart's: they replace
+  /// the rows (each of 1 + columns values, else std::invalid_argument).
+  const std::vector<std::vector<double>>& rows() const { return rows_; }
+  void restore_rows(std::vector<std::vector<double>> rows);
 
  private:
   std::string path_;

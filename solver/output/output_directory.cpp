@@ -18,20 +18,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// STEM_NNNN.vtu or STEM_interfaces_NNNN.vtp (result_files.hpp).
-bool is_result_file(const std::string& name, const std::string& stem) {
-  const auto numbered = [&](const std::string& prefix, const std::string& extension) {
-    if (name.size() < prefix.size() + 4 + extension.size()) return false;  // at least four digits
-    if (!name.starts_with(prefix) || !name.ends_with(extension)) return false;
+/// The number NNNN of a result file STEM_NNNN.vtu or
+/// STEM_interfaces_NNNN.vtp (result_files.hpp); -1 for other files.
+long result_number(const std::string& name, const std::string& stem) {
+  const auto numbered = [&](const std::string& prefix, const std::string& extension) -> long {
+    if (name.size() < prefix.size() + 4 + extension.size()) return -1;  // at least four digits
+    if (name.size() > prefix.size() + 9 + extension.size()) return -1;  // more than a run writes
+    if (!name.starts_with(prefix) || !name.ends_with(extension)) return -1;
     const auto digits = name.substr(prefix.size(), name.size() - prefix.size() - extension.size());
-    return std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+    if (!std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; })) return -1;
+    return std::stol(digits);
   };
-  return numbered(stem + "_", ".vtu") || numbered(stem + "_interfaces_", ".vtp");
+  const long vtu = numbered(stem + "_", ".vtu");
+  return vtu >= 0 ? vtu : numbered(stem + "_interfaces_", ".vtp");
 }
 
 }  // namespace
 
-OutputDirectory::OutputDirectory(const std::string& path, const std::string& stem) {
+OutputDirectory::OutputDirectory(const std::string& path, const std::string& stem, int kept_outputs) {
   std::error_code error;
   fs::create_directories(path, error);
   if (error) throw std::runtime_error("cannot create the output directory '" + path + "': " + error.message());
@@ -48,14 +52,14 @@ OutputDirectory::OutputDirectory(const std::string& path, const std::string& ste
                                  : "cannot lock '" + lock_path + "': " + std::strerror(reason));
   }
   try {
-    remove_earlier_results(path, stem);
+    remove_earlier_results(path, stem, kept_outputs);
   } catch (...) {
     ::close(lock_);
     throw;
   }
 }
 
-void OutputDirectory::remove_earlier_results(const std::string& path, const std::string& stem) {
+void OutputDirectory::remove_earlier_results(const std::string& path, const std::string& stem, int kept_outputs) {
   std::error_code error;
   fs::directory_iterator entries(path, error);
   if (error) throw std::runtime_error("cannot list the output directory '" + path + "': " + error.message());
@@ -64,7 +68,8 @@ void OutputDirectory::remove_earlier_results(const std::string& path, const std:
     const fs::path file = entries->path();
     const std::string name = file.filename().string();
     std::error_code type_error;
-    if (!entries->is_regular_file(type_error) || !(is_result_file(name, stem) || name.ends_with(partial_suffix)))
+    const long number = result_number(name, stem);
+    if (!entries->is_regular_file(type_error) || !(number >= kept_outputs || name.ends_with(partial_suffix)))
       continue;
     std::error_code remove_error;
     if (!fs::remove(file, remove_error)) {

@@ -3,8 +3,9 @@
 // DIR/.mmale.lock, released when the process ends, also when it is killed),
 // and cleared of what an earlier run of the same case left there that the
 // new PVD would not list: its VTU/VTP files (STEM_NNNN.vtu,
-// STEM_interfaces_NNNN.vtp) and the temporaries (*.partial) of a killed
-// run. Other files are left alone.
+// STEM_interfaces_NNNN.vtp; a restart keeps those its checkpoint lists)
+// and the temporaries (*.partial) of a killed run. Other files are left
+// alone.
 #pragma once
 
 #include <string>
@@ -15,7 +16,8 @@ class OutputDirectory {
  public:
   /// Throws std::runtime_error naming the directory if it cannot be created
   /// or locked (another run holds it) or an old file cannot be removed.
-  OutputDirectory(const std::string& path, const std::string& stem);
+  /// Result files numbered below `kept_outputs` stay (a restart's).
+  OutputDirectory(const std::string& path, const std::string& stem, int kept_outputs = 0);
   ~OutputDirectory();
   OutputDirectory(const OutputDirectory&) = delete;
   OutputDirectory& operator=(const OutputDirectory&) = delete;
@@ -24,7 +26,7 @@ class OutputDirectory {
   int removed() const { return removed_; }
 
  private:
-  void remove_earlier_results(const std::string& path, const std::string& stem);
+  void remove_earlier_results(const std::string& path, const std::string& stem, int kept_outputs);
 
   int lock_ = -1;
   int removed_ = 0;

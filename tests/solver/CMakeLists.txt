@@ -55,7 +55,7 @@ fem_unit_test(field_probe_test)
 add_executable(mmale_app_tests
   piecewise_linear_test.cpp structured_mesh_test.cpp gmsh_reader_test.cpp case_reader_test.cpp
   material_regions_test.cpp time_loop_test.cpp output_test.cpp command_line_test.cpp example_cases_test.cpp
-  headline_test.cpp)
+  headline_test.cpp checkpoint_test.cpp)
 target_link_libraries(mmale_app_tests PRIVATE mmale_app GTest::gtest_main)
 target_compile_definitions(mmale_app_tests PRIVATE MMALE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(mmale_app_tests PROPERTIES LABELS mmale_app)
@@ -93,6 +93,25 @@ if(TARGET mmale AND Python3_FOUND)
               ${CMAKE_CURRENT_SOURCE_DIR}/long_run.toml ${CMAKE_CURRENT_BINARY_DIR}/mmale_cases/interrupted_${sig} ${sig})
     set_tests_properties(mmale_stops_cleanly_on_${sig} PROPERTIES LABELS "solver;mmale" TIMEOUT 300)
   endforeach()
+  # A run continued from a checkpoint is the uninterrupted run, bit for bit:
+  # a remap case with hypoplastic state stopped at an output time, and a
+  # Lagrangian case of saturated hypoplastic sand stopped by SIGTERM.
+  add_test(NAME mmale_restart_remap_hypoplastic_is_bitwise
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:mmale>
+            ${PROJECT_SOURCE_DIR}/data/cases/ale/eulerian_translation_hypoplastic.toml
+            ${CMAKE_CURRENT_BINARY_DIR}/mmale_cases/restart_remap end 1.0)
+  add_test(NAME mmale_restart_after_sigterm_is_bitwise
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:mmale>
+            ${PROJECT_SOURCE_DIR}/data/cases/verification/liquefaction_cyclic_simple_shear.toml
+            ${CMAKE_CURRENT_BINARY_DIR}/mmale_cases/restart_sigterm signal)
+  set_tests_properties(mmale_restart_remap_hypoplastic_is_bitwise mmale_restart_after_sigterm_is_bitwise
+    PROPERTIES LABELS "solver;mmale" TIMEOUT 300)
+  add_test(NAME mmale_restart_needs_a_file COMMAND ${expect_exit} 2 "--restart needs a checkpoint file"
+           $<TARGET_FILE:mmale> case.toml --restart)
+  add_test(NAME mmale_restart_of_a_missing_file
+    COMMAND ${expect_exit} 1 "the checkpoint 'no_such.checkpoint' is not a file that can be read"
+            $<TARGET_FILE:mmale> ${PROJECT_SOURCE_DIR}/data/cases/undrained_compression.toml --quiet
+            --output ${CMAKE_CURRENT_BINARY_DIR}/mmale_cases/restart_missing --restart no_such.checkpoint)
   # Not a terminal: one plain line per step.
   add_test(NAME mmale_plain_progress_lines
     COMMAND ${expect_exit} 0 "\nstep 1  t = 0.1 s \\(10%\\)  dt = 0.1 s  Newton [0-9]+  ETA [^\n]*\nstep 2  t = 0.2 s"

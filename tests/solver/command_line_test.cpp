@@ -28,6 +28,8 @@ TEST(CommandLine, RunCheckHelpVersion) {
   EXPECT_EQ(parse({"--check", "a.toml"}).mode, CommandLine::Mode::check);
   EXPECT_EQ(parse({"a.toml", "--help"}).mode, CommandLine::Mode::help);
   EXPECT_EQ(parse({"--version"}).mode, CommandLine::Mode::version);
+  EXPECT_EQ(parse({"a.toml", "--restart", "a.out/a.checkpoint"}).restart, "a.out/a.checkpoint");
+  EXPECT_EQ(defaults.restart, "");
 }
 
 TEST(CommandLine, UsageErrors) {
@@ -36,6 +38,9 @@ TEST(CommandLine, UsageErrors) {
   EXPECT_THROW(parse({"a.toml", "--output"}), UsageError);
   EXPECT_THROW(parse({"a.toml", "--fast"}), UsageError);
   EXPECT_THROW(parse({"--check", "a.toml", "--output", "x"}), UsageError);
+  EXPECT_THROW(parse({"a.toml", "--restart"}), UsageError);
+  EXPECT_THROW(parse({"a.toml", "--restart", ""}), UsageError);
+  EXPECT_THROW(parse({"--check", "a.toml", "--restart", "c"}), UsageError);
 }
 
 TEST(RunLog, DurationsAndEstimatedTimeLeft) {

@@ -127,6 +127,21 @@ TEST(OutputDirectory, IsLockedForTheRunAndClearedOfAnEarlierRunsFiles) {
   EXPECT_EQ(again.removed(), 0);
 }
 
+// A restart keeps the result files its checkpoint lists (numbers below
+// kept_outputs) and removes the later ones and the temporaries.
+TEST(OutputDirectory, ARestartKeepsTheOutputsItsCheckpointLists) {
+  const std::string dir = fresh_directory("output_directory_restart");
+  for (const char* name : {"case_0000.vtu", "case_0001.vtu", "case_0002.vtu", "case_interfaces_0001.vtp",
+                           "case_interfaces_0002.vtp", "case_12345678901234567890.vtu", "case_0002.vtu.9-1.partial"})
+    std::ofstream(dir + "/" + name) << "x";
+  const OutputDirectory restart(dir, "case", 2);
+  EXPECT_EQ(restart.removed(), 3);
+  for (const char* kept : {"case_0000.vtu", "case_0001.vtu", "case_interfaces_0001.vtp", "case_12345678901234567890.vtu"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + kept)) << kept;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/case_0002.vtu"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/case_interfaces_0002.vtp"));
+}
+
 TEST(PvdWriter, ListsTheDatasetsInOrder) {
   const std::string dir = fresh_directory("pvd");
   write_pvd(dir + "/run.pvd", {{0.0, "run_0000.vtu", 0}, {0.5, "run_0001.vtu", 0}});

@@ -1,7 +1,7 @@
 # libvof: volume-of-fluid geometry, topology, reconstruction and propagation on
 # unstructured 2D meshes. A CMake project of its own: `cmake -S libvof -B b`.
 cmake_minimum_required(VERSION 3.25)
-project(vof VERSION 0.2.0 DESCRIPTION "Volume-of-fluid interface library for unstructured 2D meshes"
+project(vof VERSION 0.2.1 DESCRIPTION "Volume-of-fluid interface library for unstructured 2D meshes"
         LANGUAGES C CXX)
 
 # SOVERSION moves only on an ABI break, independently of the release number.
@@ -68,6 +68,7 @@ add_library(vof_objects OBJECT
   src/remap/flow_through.cpp
   src/remap/field_remap.cpp
   src/remap/nodal_momentum.cpp
+  src/remap/nodal_velocity_bounds.cpp
   src/capi/remap.cpp
   # --- end propagation and remap ---
   # --- mesh topology ---

@@ -72,7 +72,7 @@ StepReport Simulation::step(double dt) {
     std::string failure = remap.ok ? "" : remap.message;
     if (remap.ok && remap.remapped) {
       try {
-        s.core.state_changed();
+        s.core.state_changed(before);
       } catch (const Error& error) {
         failure = error.what();
       }

@@ -266,8 +266,13 @@ void LagrangianCore::restore(CoreState state, bool stepped) {
   d.update_activity();
 }
 
-void LagrangianCore::state_changed() {
+void LagrangianCore::state_changed(const CoreState& before) {
   Data& d = *data_;
+  for (std::size_t dof = 0; dof < d.bc_of_dof.size(); ++dof) {
+    if (d.bc_of_dof[dof] < 0) continue;
+    d.state.velocity[dof] = before.velocity[dof];
+    d.state.acceleration[dof] = before.acceleration[dof];
+  }
   d.state.bulk_moduli = d.material_bulk_moduli(d.state.fractions, d.state.stress, d.state.state);
 }
 

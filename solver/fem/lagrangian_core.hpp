@@ -39,12 +39,16 @@ class LagrangianCore {
 
   /// The committed state, for the remap step: it may change the node
   /// coordinates, the velocity and acceleration, and every element and
-  /// material quantity (same sizes), then must call state_changed().
+  /// material quantity (same sizes), then must call state_changed(before).
   const CoreState& state() const;
   CoreState& state_for_remap();
-  /// After a remap: recomputes the bulk moduli of the materials present
-  /// (throws mmale::Error naming the element if libmixture cannot).
-  void state_changed();
+  /// After a remap from the state `before`: the prescribed velocity
+  /// components take back their velocity and acceleration of `before` (a
+  /// support or a driven boundary moves as prescribed, whatever momentum
+  /// the remap carried to its node), and the bulk moduli of the materials
+  /// present are recomputed (throws mmale::Error naming the element if
+  /// libmixture cannot).
+  void state_changed(const CoreState& before);
   const materials::MaterialSet& materials() const;
   const Problem& problem() const;
 

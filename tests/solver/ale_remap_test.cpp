@@ -117,6 +117,43 @@ double base_reaction(double cutoff, double& active_mass) {
   return sim.history_value({"base", "reaction_y", "bottom"});
 }
 
+// A water column collapsing in an Eulerian box with roller walls (the dam
+// break's set-up, coarse): the remap carries momentum from the flow to the
+// wall nodes, but a prescribed velocity component must stay prescribed (0)
+// and the wall nodes on the walls, or material leaks through them.
+TEST(RemapStep, PrescribedVelocityComponentsStayPrescribed) {
+  Problem p;
+  p.mesh = test::rectangle_mesh(0.0, 0.0, 0.3, 0.12, 15, 6);
+  p.materials = {MaterialSpec{"water", "newtonian_fluid", {{"bulk_modulus", 1e6}, {"viscosity", 1e-3}}, 1000.0},
+                 MaterialSpec{"void", "void", {}, 0.0}};
+  for (std::int64_t e = 0; e < p.mesh.n_elements(); ++e) {
+    const bool water = e % 15 < 3 && e / 15 < 5;  // 0.06 wide, 0.1 high
+    p.fractions.insert(p.fractions.end(), {water ? 1.0 : 0.0, water ? 0.0 : 1.0});
+  }
+  p.gravity = {0.0, -9.81};
+  for (const auto& [set, component] : {std::pair{"left", 0}, {"right", 0}, {"bottom", 1}})
+    p.velocity_bcs.push_back({set, component, test::constant(0.0)});
+  p.time.end_time = 1.0;
+  p.time.dt = 0.002;
+  p.ale.mesh_motion = MeshMotion::eulerian;
+  Simulation simulation(p);
+  const double water = simulation.history_value({"m", "mass", "water"});
+  double worst = 0.0;
+  for (int step = 0; step < 20; ++step) {
+    const StepReport r = simulation.step(0.002);
+    ASSERT_TRUE(r.converged) << r.message;
+    const SimulationState s = simulation.saved_state();
+    for (const auto& [set, component] : {std::pair{"left", 0}, {"right", 0}, {"bottom", 1}}) {
+      for (const std::int64_t node : p.mesh.node_sets.at(set)) {
+        const auto dof = static_cast<std::size_t>(2 * node + component);
+        worst = std::max({worst, std::abs(s.core.velocity[dof]), std::abs(s.core.acceleration[dof])});
+      }
+    }
+  }
+  EXPECT_EQ(worst, 0.0);
+  EXPECT_NEAR(simulation.history_value({"m", "mass", "water"}), water, 1e-12 * water);
+}
+
 TEST(VoidCutoff, TheBaseCarriesTheWeightOfTheActiveElementsOnly) {
   double mass_small = 0.0, mass_large = 0.0;
   const double small = base_reaction(1e-3, mass_small), large = base_reaction(0.3, mass_large);

@@ -228,6 +228,61 @@ TEST_F(RandomRemaps, NodalVelocityFreestreamAndMomentum) {
   }
 }
 
+// Dense material as slivers (fractions 1e-9 .. 1e-3 of a disk) in void
+// (density 0), random velocities: relocations nearly empty some nodes, whose
+// v+ = (M- v- + Delta P) / M+ would then leave the velocities around them by
+// orders of magnitude. The velocities must stay near the range of v- (the
+// global range [-1, 1] is checked) and momentum stay conserved.
+TEST_F(RandomRemaps, NearlyEmptiedNodesKeepTheirVelocitiesInRange) {
+  const auto n_np = static_cast<std::size_t>(grid.n_nodes());
+  std::vector<double> disk(n_el());
+  const double centre[2] = {0.5, 0.5};
+  ASSERT_EQ(vof_mesh_volume_fractions_disk(base.mesh, centre, 0.35, disk.data()), VOF_SUCCESS);
+  std::vector<double> f(2 * n_el()), densities(2 * n_el(), 0.0);
+  for (std::size_t e = 0; e < n_el(); ++e) {
+    f[2 * e] = disk[e] * std::pow(10.0, -3.0 - 6.0 * static_cast<double>(e % 7) / 6.0);
+    f[2 * e + 1] = 1.0 - f[2 * e];
+    densities[2 * e] = 1000.0;
+  }
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst = 0.0;
+  for (int step = 0; step < 6; ++step) {
+    std::vector<double> velocity(2 * n_np);
+    for (double& v : velocity) v = unit(rng);
+    MeshHandle moved = relocated();
+    Step s(base.mesh, moved.mesh, f, 2);
+    std::vector<double> masses_before(n_np), masses(n_np), unchanged(2 * n_np), next(2 * n_np);
+    {
+      std::vector<double> xy(2 * n_np);
+      ASSERT_EQ(vof_mesh_node_coordinates(base.mesh, xy.data()), VOF_SUCCESS);
+      MeshHandle same = vof::test::moved_mesh(base.mesh, xy);
+      Step identity(base.mesh, same.mesh, f, 2);
+      ASSERT_EQ(vof_transport_remap_nodal_velocity(identity.t.transport, densities.data(), velocity.data(),
+                                                   unchanged.data(), masses_before.data()),
+                VOF_SUCCESS);
+    }
+    ASSERT_EQ(vof_transport_remap_nodal_velocity(s.t.transport, densities.data(), velocity.data(), next.data(),
+                                                 masses.data()),
+              VOF_SUCCESS)
+        << message();
+    double px0 = 0, py0 = 0, px1 = 0, py1 = 0, scale = 0;
+    for (std::size_t x = 0; x < n_np; ++x) {
+      if (masses[x] > 0.0) worst = std::max({worst, std::abs(next[2 * x]), std::abs(next[2 * x + 1])});
+      px0 += masses_before[x] * velocity[2 * x];
+      py0 += masses_before[x] * velocity[2 * x + 1];
+      px1 += masses[x] * next[2 * x];
+      py1 += masses[x] * next[2 * x + 1];
+      scale += masses_before[x];
+    }
+    EXPECT_NEAR(px1, px0, 1e-12 * scale);
+    EXPECT_NEAR(py1, py0, 1e-12 * scale);
+  }
+  // Without the bound: 4.5e15. With it, the clipped nodes are in range and
+  // their neighbours take the momentum clipped off, within their room and
+  // then by mass: 1.062 here.
+  EXPECT_LE(worst, 1.1) << "a remapped velocity left the range [-1, 1] of the velocities";
+}
+
 TEST_F(RandomRemaps, IdentityStepLeavesFieldsUnchanged) {
   const std::vector<double> f = three_materials(base.mesh, grid.n_elements());
   const MeshHandle same = vof::test::moved_mesh(base.mesh, grid.xy);

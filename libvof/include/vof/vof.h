@@ -973,7 +973,11 @@ VOF_API vof_status vof_transport_remap_field(const vof_transport *transport,
  * change, so that node masses on x+ are not negative. Total momentum is conserved to round-off, a uniform velocity stays
  * uniform, and a step with x+ = x- changes nothing. Nodes left without mass
  * keep their velocity; the momentum left on such a node goes to the nodes
- * of its elements that keep mass, in proportion to their mass. Call vof_transport_materials first.
+ * of its elements that keep mass, in proportion to their mass. Every node's
+ * velocity stays, component by component, within the range of the
+ * velocities on x- of the nodes of its elements (a node the step nearly
+ * empties would otherwise get any velocity); the momentum clipped off goes
+ * the same way (since 0.2.1). Call vof_transport_materials first.
  * @param[in] densities n_elements * n_materials material densities on x-
  * @param[in] velocity 2 * n_nodes nodal velocities on x-
  * @param[out] new_velocity 2 * n_nodes (may alias velocity)

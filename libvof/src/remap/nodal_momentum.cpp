@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "remap/flow_through.hpp"
+#include "remap/nodal_velocity_bounds.hpp"
 
 namespace vof {
 namespace {
@@ -156,6 +157,7 @@ void remap_nodal_velocity(const Transport& transport, const MaterialTransport& m
   const auto n_el = static_cast<std::size_t>(mesh.n_elements());
   const auto n_np = static_cast<std::size_t>(mesh.n_nodes());
   const auto n_mat = static_cast<std::size_t>(materials.n_materials);
+  const std::vector<std::array<double, 4>> ranges = neighbourhood_velocity_ranges(mesh, velocity);
   std::vector<double> shares;
   corner_shares(transport, shares);
 
@@ -229,6 +231,7 @@ void remap_nodal_velocity(const Transport& transport, const MaterialTransport& m
     new_velocity[2 * x + 1] = v_new.y;
   }
   give_away_emptied_momentum(mesh, node_mass, mass_after, node_momentum_change, velocity, new_velocity);
+  bound_nodal_velocities(mesh, ranges, mass_after, new_velocity);
   if (!new_node_masses.empty()) {
     for (std::size_t x = 0; x < n_np; ++x) new_node_masses[x] = std::max(0.0, mass_after[x]);  // round-off below 0
   }

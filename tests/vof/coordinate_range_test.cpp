@@ -41,6 +41,39 @@ TEST(CoordinateRange, HugePolygonsAreRefusedNamingTheVertex) {
   EXPECT_NE(message().find("'center'"), std::string::npos) << message();
 }
 
+// An ellipse far smaller than the polygon's coordinates (a semi-axis of
+// 1e-80 against a unit square: the mapped polygon reaches 1e80 semi-axes)
+// used to give SUCCESS with a NaN area; huge semi-axes and a centroid at
+// 1e300 are refused like other coordinates.
+TEST(CoordinateRange, EllipsesTooThinForThePolygonAndHugeCentroidsAreRefused) {
+  const double center[2] = {0.0, 0.0};
+  const std::vector<double> unit = square(1.0), twice = square(2.0);
+  double area = -1.0;
+  for (const double thin : {1e-80, 1e-160}) {
+    const double axes[2] = {thin, 1.0};
+    EXPECT_EQ(vof_polygon_ellipse_area(4, twice.data(), center, axes, 0.3, &area), VOF_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(message().find("are too small for the polygon"), std::string::npos) << message();
+    EXPECT_EQ(area, -1.0);
+  }
+  const double thin_but_fine[2] = {1e-40, 1.0};  // 2e40 semi-axes at most: exact
+  ASSERT_EQ(vof_polygon_ellipse_area(4, twice.data(), center, thin_but_fine, 0.0, &area), VOF_SUCCESS) << message();
+  EXPECT_DOUBLE_EQ(area, std::acos(-1.0) * 1e-40);
+  const double huge_axes[2] = {1e60, 1.0};
+  EXPECT_EQ(vof_polygon_ellipse_area(4, unit.data(), center, huge_axes, 0.0, &area), VOF_ERROR_INVALID_ARGUMENT);
+  const vof::test::CartesianArrays grid(4, 4, 0.25);
+  vof::test::MeshHandle mesh = grid.create();
+  std::vector<double> fractions(16, -1.0);
+  const double axes[2] = {1e-80, 0.5};
+  EXPECT_EQ(vof_mesh_volume_fractions_ellipse(mesh.mesh, center, axes, 0.0, fractions.data()),
+            VOF_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(message().find("are too small for the polygon"), std::string::npos) << message();
+  EXPECT_EQ(fractions, std::vector<double>(16, -1.0));
+  double centroid[2] = {-1.0, -1.0};
+  const std::vector<double> huge = square(1e300);
+  EXPECT_EQ(vof_polygon_centroid(4, huge.data(), centroid), VOF_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(centroid[0], -1.0);
+}
+
 TEST(CoordinateRange, JustInsideTheRangeResultsAreExact) {
   const double h = 1e49;
   const std::vector<double> a = square(h), b{-h / 2, -h / 2, h, -h / 2, h, h, -h / 2, h};
@@ -95,6 +128,35 @@ TEST(CoordinateRange, OverflowingFieldRemapIsAnErrorAndTouchesNothing) {
   EXPECT_EQ(vof_transport_remap_field(t.transport, 1, nullptr, values.data(), VOF_REMAP_SECOND_ORDER, out.data()),
             VOF_SUCCESS)
       << message();
+}
+
+}  // namespace
+
+namespace {
+
+// Counts beyond what any array can hold (2^60, 2^62, INT64_MAX) are invalid
+// arguments naming the argument; they used to reach std::vector and come back
+// as "internal error" (its length_error). A large but addressable count
+// (2^40 vertices) is an allocation that fails: out of memory.
+TEST(CountRange, CountsNoArrayCanHoldAreInvalidArguments) {
+  const double square[8] = {0, 0, 1, 0, 1, 1, 0, 1}, normal[2] = {1, 0}, p[2] = {0.5, 0.5};
+  for (const std::int64_t n : {std::int64_t{1} << 60, std::int64_t{1} << 62, INT64_MAX}) {
+    double value = 0.0;
+    EXPECT_EQ(vof_polygon_area(n, square, VOF_AREA_CROSS_PRODUCT, &value), VOF_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(vof_last_error_message()).find("argument 'n' is " + std::to_string(n) +
+                                                         ", more entries than any array can hold"),
+              std::string::npos)
+        << vof_last_error_message();
+    EXPECT_EQ(vof_polygon_boolean_area(VOF_BOOLEAN_INTERSECTION, n, square, 4, square, &value),
+              VOF_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(vof_line_constant(n, square, normal, 0.5, &value), VOF_ERROR_INVALID_ARGUMENT);
+    vof_location location;
+    EXPECT_EQ(vof_point_in_polygon_crossing(p, n, square, &location), VOF_ERROR_INVALID_ARGUMENT);
+    vof_mesh* mesh = nullptr;
+    const std::int64_t offsets[2] = {0, 4}, nodes[4] = {0, 1, 2, 3};
+    EXPECT_EQ(vof_mesh_create(n, square, 1, 1, offsets, nodes, 0, &mesh), VOF_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(mesh, nullptr);
+  }
 }
 
 }  // namespace

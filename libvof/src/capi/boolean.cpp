@@ -47,8 +47,8 @@ vof_status vof_polygon_boolean(vof_boolean_op op, int64_t n_a, const double* a_x
   return capi::guard([&] {
     capi::require_pointer(n_polygons, "n_polygons");
     capi::require_pointer(n_vertices, "n_vertices");
-    capi::require_count(polygon_capacity, 0, "polygon_capacity");
-    capi::require_count(vertex_capacity, 0, "vertex_capacity");
+    capi::require_capacity(polygon_capacity, "polygon_capacity");
+    capi::require_capacity(vertex_capacity, "vertex_capacity");
     capi::write_polygon_set(boolean_of(op, n_a, a_xy, n_b, b_xy), polygon_capacity, vertex_capacity,
                             polygon_offsets, polygon_xy, n_polygons, n_vertices);
   });

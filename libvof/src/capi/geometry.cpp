@@ -133,8 +133,8 @@ vof_status vof_clip_halfplane(int64_t n, const double* xy, const double normal[2
   return capi::guard([&] {
     capi::require_pointer(n_pieces, "n_pieces");
     capi::require_pointer(n_vertices, "n_vertices");
-    capi::require_count(piece_capacity, 0, "piece_capacity");
-    capi::require_count(vertex_capacity, 0, "vertex_capacity");
+    capi::require_capacity(piece_capacity, "piece_capacity");
+    capi::require_capacity(vertex_capacity, "vertex_capacity");
     const Vec2 nrm = read_normal(normal);
     require_finite(d, "d");
     capi::with_polygon(n, xy, "xy", [&](std::span<const Vec2> p) {

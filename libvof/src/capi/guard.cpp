@@ -49,6 +49,18 @@ void require_count(std::int64_t n, std::int64_t minimum, const char* name) {
                                                 std::to_string(n) + ", must be at least " +
                                                 std::to_string(minimum));
   }
+  if (n > max_count) {
+    throw Error(VOF_ERROR_INVALID_ARGUMENT, std::string("argument '") + name + "' is " + std::to_string(n) +
+                                                ", more entries than any array can hold (at most " +
+                                                std::to_string(max_count) + ")");
+  }
+}
+
+void require_capacity(std::int64_t n, const char* name) {
+  if (n < 0) {
+    throw Error(VOF_ERROR_INVALID_ARGUMENT,
+                std::string("argument '") + name + "' is " + std::to_string(n) + ", must be at least 0");
+  }
 }
 
 namespace {

@@ -58,8 +58,16 @@ std::underlying_type_t<Enum> enum_value(const Enum& value) noexcept {
 /// Throws VOF_ERROR_NULL_POINTER naming the argument if p is NULL.
 void require_pointer(const void* p, const char* name);
 
-/// Throws VOF_ERROR_INVALID_ARGUMENT unless n >= minimum.
+/// Counts above this cannot be the length of an array (at 64 bytes per
+/// entry they exceed the address space): larger ones are an invalid
+/// argument, not an allocation failure.
+constexpr std::int64_t max_count = PTRDIFF_MAX / 64;
+
+/// Throws VOF_ERROR_INVALID_ARGUMENT unless minimum <= n <= max_count.
 void require_count(std::int64_t n, std::int64_t minimum, const char* name);
+/// Throws VOF_ERROR_INVALID_ARGUMENT if the capacity n of a caller's array
+/// is negative (any size above is the caller's).
+void require_capacity(std::int64_t n, const char* name);
 
 /// Throws VOF_ERROR_NOT_FINITE naming the first vertex of xy that is NaN or
 /// infinite (the slow path of read_points_into).

@@ -11,6 +11,7 @@ namespace {
 using vof::Error;
 using vof::capi::guard;
 using vof::capi::mesh_of;
+using vof::capi::require_capacity;
 using vof::capi::require_count;
 using vof::capi::require_pointer;
 
@@ -148,7 +149,7 @@ vof_status vof_mesh_corner_neighbours(const vof_mesh* mesh, int64_t capacity, in
   return guard([&] {
     const vof::Mesh& m = mesh_of(mesh);
     require_pointer(n_total, "n_total");
-    require_count(capacity, 0, "capacity");
+    require_capacity(capacity, "capacity");
     std::vector<std::int64_t> corners;
     std::int64_t total = 0;
     for (std::int64_t e = 0; e < m.n_elements(); ++e) {
@@ -217,7 +218,7 @@ vof_status vof_mesh_ghost_polygon(const vof_mesh* mesh, int64_t ghost, int64_t c
   return guard([&] {
     const vof::Mesh& m = mesh_of(mesh);
     require_pointer(n_vertices, "n_vertices");
-    require_count(capacity, 0, "capacity");
+    require_capacity(capacity, "capacity");
     const std::int64_t g = zero_based(ghost, m.n_boundary_edges(), m.index_base(), "ghost");
     const int n = m.ghost_size(g);
     *n_vertices = n;

@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <utility>
 #include <vector>
+
+#include "common/error.hpp"
+#include "common/limits.hpp"
 
 #include "geometry/polygon_area.hpp"
 #include "geometry/predicates.hpp"
@@ -124,6 +128,18 @@ double polygon_ellipse_area(std::span<const Vec2> polygon, const Ellipse& ellips
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const Vec2 r = polygon[i] - ellipse.center;
     mapped[i] = {(c * r.x + s * r.y) / ellipse.semi_axis_a, (-s * r.x + c * r.y) / ellipse.semi_axis_b};
+    // The disk areas take fourth powers of these: beyond max_coordinate
+    // semi-axes they overflow (a semi-axis of 1e-80 against a unit square
+    // gave NaN), and the polygon could not place its edges on the scale of
+    // the ellipse anyway.
+    if (!within_coordinate_range(mapped[i].x) || !within_coordinate_range(mapped[i].y)) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "the ellipse's semi-axes (%.3g, %.3g) are too small for the polygon: its vertex %zu lies more "
+                    "than %s semi-axes from the centre",
+                    ellipse.semi_axis_a, ellipse.semi_axis_b, i, max_coordinate_text);
+      throw Error(VOF_ERROR_INVALID_ARGUMENT, text);
+    }
   }
   return relative_disk_area(mapped, polygon, 1.0, ellipse.semi_axis_a * ellipse.semi_axis_b);
 }

@@ -28,7 +28,9 @@ struct Ellipse {
 /// Signed area of polygon ∩ ellipse: the affine map taking the ellipse to the
 /// unit disk maps the polygon to a polygon and scales areas by 1 / (a b).
 /// Exactly the polygon's own area or 0 where the mapped polygon lies in or
-/// out of the unit disk, as for polygon_disk_area.
+/// out of the unit disk, as for polygon_disk_area. Throws vof::Error
+/// (VOF_ERROR_INVALID_ARGUMENT) if a vertex maps beyond max_coordinate
+/// (semi-axes too small for the polygon's coordinates).
 double polygon_ellipse_area(std::span<const Vec2> polygon, const Ellipse& ellipse);
 
 }  // namespace vof

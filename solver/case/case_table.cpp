@@ -95,7 +95,9 @@ CaseError CaseTable::error(const std::string& message) const {
 
 double CaseTable::to_number(const toml::node& node, const std::string& path, double min, double max) const {
   if (!node.is_number()) throw error_at_node(node, path, "expected a number, found " + type_name(node));
-  const double v = node.value<double>().value();
+  // An integer is its nearest double (toml++'s value<double>() refuses the
+  // integers beyond 2^53 that a double cannot hold exactly).
+  const double v = node.is_integer() ? static_cast<double>(node.as_integer()->get()) : node.as_floating_point()->get();
   if (!std::isfinite(v)) throw error_at_node(node, path, "must be finite");
   if (v < min || v > max) throw error_at_node(node, path, "value " + format_number(v) + " out of range: must be " + range_text(min, max));
   return v;

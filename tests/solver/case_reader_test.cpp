@@ -226,6 +226,17 @@ TEST(CaseReader, RejectsRunsWithoutEnd) {
                        "the mesh would have 10000000000 elements, more than 20000000"));
 }
 
+// Integers beyond 2^53 where a number is expected (found by the case-reader
+// fuzz target) threw std::bad_optional_access, "bad optional access" with no
+// file or key: they are numbers, rounded to the nearest double.
+TEST(CaseReader, IntegersBeyondTwoToThe53AreNumbers) {
+  EXPECT_TRUE(contains(error_of("big_end.toml", with("end = 1.0\n", "end = 9007199254740993\n")),
+                       "big_end.toml:66:10: time.dt_max: the run would take at least end / dt_max = 4.5e+16 steps"));
+  const Problem p = read_text("big_velocity.toml", with("velocity = [[0.0, 0.0], [0.5, -0.01]]",
+                                                        "velocity = [[0.0, 0.0], [0.5, -9007199254740993]]"));
+  EXPECT_EQ(p.velocity_bcs.back().velocity(0.5), -9007199254740992.0);
+}
+
 // Names that become VTU field names and CSV columns: no control characters
 // (they made malformed XML and put a NUL into the CSV), commas or quotes.
 TEST(CaseReader, NamesWithControlCharactersAreRefused) {

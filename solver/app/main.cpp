@@ -4,6 +4,7 @@
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <new>
 #include <optional>
 #include <string>
 #include <unistd.h>
@@ -24,6 +25,23 @@
 namespace {
 
 constexpr int exit_invalid_case = 1, exit_usage = 2, exit_run_failed = 3;
+
+// The message and exit status of an exception in a phase of the run: an
+// allocation failure is the machine's limit, not an invalid case (exit 3),
+// and says in which phase it happened ("bad_alloc" alone said nothing).
+int failed(mmale::RunLog& log, const std::exception& e, int status, const std::string& phase) {
+  if (dynamic_cast<const std::bad_alloc*>(&e) != nullptr) {
+    log.error("out of memory " + phase + ": the case needs more memory than this process may use");
+    return exit_run_failed;
+  }
+  log.error(e.what());
+  return status;
+}
+
+std::string mesh_size(const mmale::Problem& problem) {
+  return "(" + std::to_string(problem.mesh.n_nodes()) + " nodes, " + std::to_string(problem.mesh.n_elements()) +
+         " elements)";
+}
 
 // --restart: the checkpoint, checked against the case, restores the
 // simulation's state (throws std::exception with the reason if it cannot).
@@ -92,8 +110,7 @@ int main(int argc, char** argv) {
   try {
     problem = read_case(command.case_path);
   } catch (const std::exception& e) {
-    log.error(e.what());
-    return exit_invalid_case;
+    return failed(log, e, exit_invalid_case, "reading the case file " + command.case_path);
   }
   if (command.mode == CommandLine::Mode::check) {
     std::printf("%s: valid\n%s", command.case_path.c_str(), describe_problem(problem).c_str());
@@ -111,15 +128,13 @@ int main(int argc, char** argv) {
     if (problem.output.plot && !gnuplot_available())
       throw std::runtime_error("output.plot = true needs gnuplot on the PATH (Debian package gnuplot-nox)");
   } catch (const std::exception& e) {
-    log.error(e.what());
-    return exit_invalid_case;
+    return failed(log, e, exit_invalid_case, "setting up the problem " + mesh_size(problem));
   }
   std::optional<Checkpoint> restart;
   try {
     if (!command.restart.empty()) restart = restore_checkpoint(command.restart, problem, *simulation);
   } catch (const std::exception& e) {
-    log.error(e.what());
-    return exit_invalid_case;
+    return failed(log, e, exit_invalid_case, "reading the checkpoint " + command.restart);
   }
   try {
     const OutputDirectory output(command.output_dir, std::filesystem::path(problem.case_file).stem().string(),
@@ -132,8 +147,7 @@ int main(int argc, char** argv) {
     log.info(e.what());
     return 128 + e.signal();
   } catch (const std::exception& e) {  // StepFailure, I/O errors
-    log.error(e.what());
-    return exit_run_failed;
+    return failed(log, e, exit_run_failed, "during the run " + mesh_size(problem));
   }
   return 0;
 }

@@ -15,6 +15,7 @@
 #include "cycle/field_probe.hpp"
 #include "fem/error.hpp"
 #include "fem/lagrangian_core.hpp"
+#include "fem/time_text.hpp"
 
 namespace mmale {
 namespace {
@@ -80,7 +81,7 @@ StepReport Simulation::step(double dt) {
     if (!failure.empty()) {
       s.core.state_for_remap() = std::move(before);
       report.converged = false;
-      report.message = "remap after the step to t = " + std::to_string(s.core.time() + dt) + ": " + failure;
+      report.message = "remap after the step to t = " + time_text(s.core.time() + dt) + ": " + failure;
       return report;
     }
     if (remap.remapped) {

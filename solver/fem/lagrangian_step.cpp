@@ -40,6 +40,7 @@
 #include "fem/core_data.hpp"
 #include "fem/element_kinematics.hpp"
 #include "fem/error.hpp"
+#include "fem/time_text.hpp"
 
 namespace mmale::fem {
 namespace {
@@ -182,7 +183,7 @@ void LagrangianCore::Data::evaluate(Trial& tr, double dt, double t_np1, bool ass
       tr.volume[e] = element_volume(e, tr.node_xy);
       if (!(tr.volume[e] > 0.0)) {
         tr.ok = false;
-        tr.message = "element " + std::to_string(e) + " (inactive, void) inverted at t = " + std::to_string(t_np1);
+        tr.message = "element " + std::to_string(e) + " (inactive, void) inverted at t = " + time_text(t_np1);
         return;
       }
       tr.unknown_residual[n_free + e] = tr.pressure[e];
@@ -197,7 +198,7 @@ void LagrangianCore::Data::evaluate(Trial& tr, double dt, double t_np1, bool ass
                          tr.stress.data() + stress_index(e, 0, 0), tr.state.data() + state_index(e, 0, 0));
     if (!r.failure.empty()) {
       tr.ok = false;
-      tr.message = "element " + std::to_string(e) + ": " + r.failure + " at t = " + std::to_string(t_np1);
+      tr.message = "element " + std::to_string(e) + ": " + r.failure + " at t = " + time_text(t_np1);
       return;
     }
     tr.volume[e] = r.volume_end;
@@ -234,7 +235,7 @@ void LagrangianCore::Data::evaluate(Trial& tr, double dt, double t_np1, bool ass
   for (double r : tr.unknown_residual)
     if (!std::isfinite(r)) {
       tr.ok = false;
-      tr.message = "the residual is not finite at t = " + std::to_string(t_np1) +
+      tr.message = "the residual is not finite at t = " + time_text(t_np1) +
                    " (a load or a material response overflowed)";
       return;
     }
@@ -243,7 +244,7 @@ void LagrangianCore::Data::evaluate(Trial& tr, double dt, double t_np1, bool ass
   // (inf <= inf).
   if (!(tr.force_scale <= largest_force)) {
     tr.ok = false;
-    tr.message = "the forces at t = " + std::to_string(t_np1) +
+    tr.message = "the forces at t = " + time_text(t_np1) +
                  " exceed 1e150 (N/m; N in axisymmetry): a load, a body force or a material response out of range "
                  "(units?)";
   }

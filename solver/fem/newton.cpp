@@ -52,6 +52,7 @@
 
 #include "fem/core_data.hpp"
 #include "fem/element_kinematics.hpp"
+#include "fem/time_text.hpp"
 
 namespace mmale::fem {
 namespace {
@@ -184,7 +185,7 @@ StepReport LagrangianCore::step(double dt) {
     report.converged = d.commit(tr, t_np1, report.message);
   };
   if (!std::isfinite(first.total())) {
-    report.message = "the residual is not finite at t = " + std::to_string(t_np1);
+    report.message = "the residual is not finite at t = " + time_text(t_np1);
     return report;
   }
   if (at_round_off(first, trial)) {

@@ -112,6 +112,12 @@ if(TARGET mmale AND Python3_FOUND)
     COMMAND ${expect_exit} 1 "the checkpoint 'no_such.checkpoint' is not a file that can be read"
             $<TARGET_FILE:mmale> ${PROJECT_SOURCE_DIR}/data/cases/undrained_compression.toml --quiet
             --output ${CMAKE_CURRENT_BINARY_DIR}/mmale_cases/restart_missing --restart no_such.checkpoint)
+  # Out of memory (a 600 MB address-space limit, prlimit of util-linux) is
+  # the machine's limit, exit 3, naming the phase; it used to be
+  # "error: std::bad_alloc" with exit 1.
+  add_test(NAME mmale_reports_out_of_memory
+    COMMAND ${expect_exit} 3 "error: out of memory reading the case file .*out_of_memory.toml"
+            prlimit --as=600000000 $<TARGET_FILE:mmale> --check ${CMAKE_CURRENT_SOURCE_DIR}/out_of_memory.toml)
   # Not a terminal: one plain line per step.
   add_test(NAME mmale_plain_progress_lines
     COMMAND ${expect_exit} 0 "\nstep 1  t = 0.1 s \\(10%\\)  dt = 0.1 s  Newton [0-9]+  ETA [^\n]*\nstep 2  t = 0.2 s"
@@ -119,6 +125,7 @@ if(TARGET mmale AND Python3_FOUND)
             --output ${CMAKE_CURRENT_BINARY_DIR}/mmale_cases/plain_progress)
   set_tests_properties(mmale_help mmale_version mmale_usage_error mmale_rejects_invalid_case mmale_stops_below_dt_min
     mmale_core_setup_error_is_invalid_case mmale_unknown_probe_field_is_invalid_case mmale_plain_progress_lines
+    mmale_restart_needs_a_file mmale_restart_of_a_missing_file mmale_reports_out_of_memory
     PROPERTIES LABELS "solver;mmale")
   file(GLOB mmale_example_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/cases/*.toml)
   foreach(case_file ${mmale_example_cases})

@@ -100,11 +100,12 @@ TEST(LagrangianCoreStepControl, OverflowingForcesFailTheStep) {
     Simulation sim(p);
     const auto xy = sim.node_xy();
     const auto elements = sim.element_fields();
-    const StepReport r = sim.step(1.0);
+    const StepReport r = sim.step(2.5e-7);  // the time of the message: not "0.000000"
     EXPECT_FALSE(r.converged);
     EXPECT_TRUE(r.message.find("exceed 1e150") != std::string::npos ||
                 r.message.find("not finite") != std::string::npos)
         << r.message;
+    EXPECT_NE(r.message.find("at t = 2.5e-07"), std::string::npos) << r.message;
     expect_same_state(sim, xy, elements, 0.0);
   }
 }

@@ -94,6 +94,17 @@ TEST(InadmissibleHypoplasticStep, WorkOfAStepIsBounded) {
                    MIXTURE_ERROR_NOT_CONVERGED, "more than 100000 substeps");
 }
 
+// A huge shear increment: accepted substeps used to shrink the next ones by
+// 0.2 each, far below minimum_substep (the step failed at a substep of
+// 3.8e-106 with minimum_substep = 1e-6). No substep may be smaller than
+// minimum_substep: the failure comes at it.
+TEST(InadmissibleHypoplasticStep, SubstepsStayAtOrAboveTheMinimum) {
+  MaterialHandle m("hypoplastic", {{"density", 1600.0}, {"initial_void_ratio", 0.7}});
+  ASSERT_EQ(m.status(), MIXTURE_SUCCESS) << mixture_last_error_message();
+  const Outcome out = integrate(m, {-1e5, -1e5, -1e5, 0.0}, m.initial_state(), {-5.0, 3.0, 0.0, 4.0}, false);
+  expect_refused(out, MIXTURE_ERROR_NOT_CONVERGED, "a substep of 1e-06 (minimum_substep = 1e-06)");
+}
+
 TEST(InadmissiblePlasticState, NegativeEquivalentPlasticStrainIsRefused) {
   const std::vector<std::pair<const char*, std::vector<std::pair<std::string, double>>>> models = {
       {"von_mises", {{"young_modulus", 1e7}, {"poisson_ratio", 0.3}, {"yield_stress", 1e4},

@@ -173,7 +173,9 @@ State integrate_adaptive(const Constants& c, const State& start, const Tensor4& 
       if (plan != nullptr) plan->sizes.push_back(h);
       rejected_error = 0.0;
       const double growth = error > 0.0 ? 0.9 * std::cbrt(p.integration_tolerance / error) : 4.0;
-      h *= std::clamp(growth, 0.2, 4.0);
+      // Never below minimum_substep: an accepted substep used to shrink the
+      // next one by up to 0.2 each time, down to 1e-106 of the step.
+      h = std::max(h * std::clamp(growth, 0.2, 4.0), p.minimum_substep);
       continue;
     }
     ++counts.rejected;

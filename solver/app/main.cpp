@@ -65,7 +65,7 @@ void log_start(mmale::RunLog& log, const mmale::Problem& problem, const mmale::O
                const std::string& restart_path) {
   using namespace mmale;
   log.info(std::string("mmale ") + MMALE_VERSION + " (libvof " + vof_version_string() + ", libmixture " +
-           mixture_version_string() + ")");
+           mixture_version_string() + "), started " + utc_timestamp());
   if (restart) {
     log.info("restarted from " + restart_path + " (" + restart->written_by + ") at t = " +
              std::to_string(restart->loop.time) + " s after step " +

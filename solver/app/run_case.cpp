@@ -248,9 +248,9 @@ void CaseRun::finish(const TimeLoopState& state) {
   log_.info("finished: t = " + number(summary.end_time) + " s, " + std::to_string(summary.accepted_steps) + " steps (" +
             std::to_string(summary.rejected_steps) + " cut back), " + std::to_string(summary.newton_iterations) +
             " Newton iterations, dt in [" + number(summary.smallest_dt) + ", " + number(summary.largest_dt) + "] s");
-  log_.info("time: " + format_duration(log_.elapsed_seconds()) + " wall, " + format_duration(summary.assembly_seconds) +
-            " assembly, " + format_duration(summary.solve_seconds) + " linear solves; " +
-            std::to_string(files_.n_outputs()) + " VTU files, collection " + files_.pvd_path());
+  log_.info("time: " + format_duration(log_.elapsed_seconds()) + " wall (finished " + utc_timestamp() + "), " +
+            format_duration(summary.assembly_seconds) + " assembly, " + format_duration(summary.solve_seconds) +
+            " linear solves; " + std::to_string(files_.n_outputs()) + " VTU files, collection " + files_.pvd_path());
   plot_columns(problem_, history_, output_dir_, log_);
   if (const auto& headline = problem_.output.summary)
     log_.info(headline_line(*headline, simulation_.history_value({headline->label, headline->quantity, headline->set})));

@@ -1,6 +1,7 @@
 #include "app/run_log.hpp"
 
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 
 namespace mmale {
@@ -54,6 +55,15 @@ void RunLog::error(const std::string& message) {
   end_progress_line();
   std::fflush(stdout);
   std::fprintf(stderr, "mmale: error: %s\n", message.c_str());
+}
+
+std::string utc_timestamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
 }
 
 std::string format_duration(double seconds) {

@@ -36,6 +36,9 @@ class RunLog {
 /// "3.2 s", "4 min 05 s", "2 h 03 min".
 std::string format_duration(double seconds);
 
+/// The wall-clock time now, UTC, ISO 8601: "2026-12-22T13:22:43Z".
+std::string utc_timestamp();
+
 /// Estimated wall time left after `elapsed` seconds for simulated time
 /// done = t - t0 of total = t_end - t0 (linear extrapolation); negative if
 /// unknown (nothing done yet).

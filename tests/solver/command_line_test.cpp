@@ -1,6 +1,7 @@
 // The command line (solver/app/command_line.cpp) and the log's helpers
 // (solver/app/run_log.cpp).
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -51,6 +52,14 @@ TEST(RunLog, DurationsAndEstimatedTimeLeft) {
   EXPECT_DOUBLE_EQ(estimated_seconds_left(10.0, 0.25, 1.0), 30.0);
   EXPECT_DOUBLE_EQ(estimated_seconds_left(10.0, 1.0, 1.0), 0.0);
   EXPECT_LT(estimated_seconds_left(0.0, 0.0, 1.0), 0.0);
+}
+
+// The log's start and finish lines carry the wall-clock time, UTC, ISO 8601.
+TEST(RunLog, TimestampsAreUtcIso8601) {
+  const std::string t = utc_timestamp();
+  ASSERT_EQ(t.size(), 20u) << t;
+  EXPECT_TRUE(std::regex_match(t, std::regex(R"(20[0-9]{2}-[01][0-9]-[0-3][0-9]T[0-2][0-9]:[0-5][0-9]:[0-6][0-9]Z)")))
+      << t;
 }
 
 TEST(RunLog, FileGetsEverythingEvenWhenQuiet) {

@@ -118,6 +118,14 @@ if(TARGET mmale AND Python3_FOUND)
   add_test(NAME mmale_reports_out_of_memory
     COMMAND ${expect_exit} 3 "error: out of memory reading the case file .*out_of_memory.toml"
             prlimit --as=600000000 $<TARGET_FILE:mmale> --check ${CMAKE_CURRENT_SOURCE_DIR}/out_of_memory.toml)
+  # A bow-tie quadrangle (positive signed area) in a Gmsh mesh, and a
+  # directory as the mesh file: --check refuses both, saying why.
+  add_test(NAME mmale_check_refuses_a_bow_tie_element
+    COMMAND ${expect_exit} 1 "invalid mesh: element 0 is self-intersecting: its local edges 1 and 3 meet"
+            $<TARGET_FILE:mmale> --check ${CMAKE_CURRENT_SOURCE_DIR}/bow_tie.toml)
+  add_test(NAME mmale_check_refuses_a_directory_as_mesh
+    COMMAND ${expect_exit} 1 "mesh.file: .*: is a directory, not a Gmsh mesh file"
+            $<TARGET_FILE:mmale> --check ${CMAKE_CURRENT_SOURCE_DIR}/mesh_is_directory.toml)
   # Not a terminal: one plain line per step.
   add_test(NAME mmale_plain_progress_lines
     COMMAND ${expect_exit} 0 "\nstep 1  t = 0.1 s \\(10%\\)  dt = 0.1 s  Newton [0-9]+  ETA [^\n]*\nstep 2  t = 0.2 s"
@@ -126,6 +134,7 @@ if(TARGET mmale AND Python3_FOUND)
   set_tests_properties(mmale_help mmale_version mmale_usage_error mmale_rejects_invalid_case mmale_stops_below_dt_min
     mmale_core_setup_error_is_invalid_case mmale_unknown_probe_field_is_invalid_case mmale_plain_progress_lines
     mmale_restart_needs_a_file mmale_restart_of_a_missing_file mmale_reports_out_of_memory
+    mmale_check_refuses_a_bow_tie_element mmale_check_refuses_a_directory_as_mesh
     PROPERTIES LABELS "solver;mmale")
   file(GLOB mmale_example_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/cases/*.toml)
   foreach(case_file ${mmale_example_cases})

@@ -74,6 +74,21 @@ TEST(MovedMesh, RejectsAnInvertedElementNamingIt) {
   EXPECT_NE(message().find("element 0"), std::string::npos) << message();
 }
 
+// A bow-tie of positive signed area (its lowest corner turns
+// counter-clockwise) passed the orientation test of a moved copy.
+TEST(MovedMesh, RejectsASelfIntersectingElement) {
+  const CartesianArrays grid(1, 1, 1.0);
+  const MeshHandle mesh = grid.create();
+  // Grid nodes 0..3 at (0,0), (3,0), (1,1), (0,1): the element (nodes 0, 1,
+  // 3, 2) becomes (0,0), (3,0), (0,1), (1,1), whose edges 1 and 3 cross at
+  // (0.75, 0.75); signed area +1.
+  const std::vector<double> xy{0.0, 0.0, 3.0, 0.0, 1.0, 1.0, 0.0, 1.0};
+  vof_mesh* moved = nullptr;
+  EXPECT_EQ(vof_mesh_create_moved(mesh.mesh, xy.data(), &moved), VOF_ERROR_INVALID_MESH);
+  EXPECT_EQ(moved, nullptr);
+  EXPECT_NE(message().find("element 0 is self-intersecting"), std::string::npos) << message();
+}
+
 TEST(MovedMesh, MessagesUseTheIndexBaseOfTheMesh) {
   const CartesianArrays grid(2, 1, 1.0);
   std::vector<std::int64_t> offsets = grid.offsets, nodes = grid.nodes;

@@ -49,12 +49,19 @@ TEST(CoordinateRange, EllipsesTooThinForThePolygonAndHugeCentroidsAreRefused) {
   const double center[2] = {0.0, 0.0};
   const std::vector<double> unit = square(1.0), twice = square(2.0);
   double area = -1.0;
-  for (const double thin : {1e-80, 1e-160}) {
+  for (const double thin : {1e-80, 1e-160}) {  // below the coordinate range
     const double axes[2] = {thin, 1.0};
     EXPECT_EQ(vof_polygon_ellipse_area(4, twice.data(), center, axes, 0.3, &area), VOF_ERROR_INVALID_ARGUMENT);
-    EXPECT_NE(message().find("are too small for the polygon"), std::string::npos) << message();
+    EXPECT_NE(message().find("argument 'semi_axes[0]' is " + std::string(thin == 1e-80 ? "1e-80" : "1e-160") +
+                             ", must be in [1e-50, 1e+50]"),
+              std::string::npos)
+        << message();
     EXPECT_EQ(area, -1.0);
   }
+  const std::vector<double> far = square(1e10);  // 1e55 semi-axes of 1e-45 from the centre
+  const double thin_for_it[2] = {1e-45, 1.0};
+  EXPECT_EQ(vof_polygon_ellipse_area(4, far.data(), center, thin_for_it, 0.3, &area), VOF_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(message().find("are too small for the polygon"), std::string::npos) << message();
   const double thin_but_fine[2] = {1e-40, 1.0};  // 2e40 semi-axes at most: exact
   ASSERT_EQ(vof_polygon_ellipse_area(4, twice.data(), center, thin_but_fine, 0.0, &area), VOF_SUCCESS) << message();
   EXPECT_DOUBLE_EQ(area, std::acos(-1.0) * 1e-40);
@@ -66,12 +73,35 @@ TEST(CoordinateRange, EllipsesTooThinForThePolygonAndHugeCentroidsAreRefused) {
   const double axes[2] = {1e-80, 0.5};
   EXPECT_EQ(vof_mesh_volume_fractions_ellipse(mesh.mesh, center, axes, 0.0, fractions.data()),
             VOF_ERROR_INVALID_ARGUMENT);
-  EXPECT_NE(message().find("are too small for the polygon"), std::string::npos) << message();
+  EXPECT_NE(message().find("semi_axes[0]"), std::string::npos) << message();
   EXPECT_EQ(fractions, std::vector<double>(16, -1.0));
   double centroid[2] = {-1.0, -1.0};
   const std::vector<double> huge = square(1e300);
   EXPECT_EQ(vof_polygon_centroid(4, huge.data(), centroid), VOF_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(centroid[0], -1.0);
+}
+
+// Non-zero coordinates below 1e-50 (found by the polygon fuzz target): the
+// products in the exact predicates underflowed, orient2d((1e-200, 0),
+// (0, 0), (1, 1e-160)) returned 0 instead of -1 and the intersection failed
+// with "internal error: result boundary does not close". They are refused
+// naming the vertex; 0 and 1e-50 itself are fine.
+TEST(CoordinateRange, TinyNonZeroCoordinatesAreRefused) {
+  const double polygon[8] = {1, 1e-160, 1e-160, 1e-160, 1e-200, 0, 0, 0};
+  const std::vector<double> big = square(2.0);
+  double area = -1.0;
+  EXPECT_EQ(vof_polygon_boolean_area(VOF_BOOLEAN_INTERSECTION, 4, polygon, 4, big.data(), &area),
+            VOF_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(message().find("argument 'a_xy': vertex 0 has a coordinate of magnitude 1e-160, below 1e-50 and not 0"),
+            std::string::npos)
+      << message();
+  EXPECT_EQ(area, -1.0);
+  const double at_the_limit[8] = {0, 0, 1, 0, 1, 1e-50, 0, 1e-50};
+  ASSERT_EQ(vof_polygon_area(4, at_the_limit, VOF_AREA_CROSS_PRODUCT, &area), VOF_SUCCESS) << message();
+  EXPECT_EQ(area, 1e-50);
+  const double p[2] = {1e-60, 0.5};
+  vof_location location;
+  EXPECT_EQ(vof_point_in_polygon_crossing(p, 4, big.data(), &location), VOF_ERROR_INVALID_ARGUMENT);
 }
 
 TEST(CoordinateRange, JustInsideTheRangeResultsAreExact) {

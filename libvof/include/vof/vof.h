@@ -41,6 +41,12 @@
  *    overflow (an area of elements near the limit, remapped field values
  *    near the double range) are VOF_ERROR_NOT_FINITE naming the element,
  *    never a success with inf or NaN.
+ *  - A non-zero coordinate (radius, semi-axis) must be at least 1e-50 in
+ *    magnitude (since 0.2.1): below, the products in the exact predicates
+ *    underflow and exactness is lost; such inputs are rejected with
+ *    VOF_ERROR_INVALID_ARGUMENT (write 0 instead). An ellipse whose
+ *    semi-axes put a polygon's vertex more than 1e50 semi-axes from its
+ *    centre is rejected likewise.
  *
  * THREAD SAFETY
  *  - All geometry functions are reentrant. A vof_mesh is immutable after

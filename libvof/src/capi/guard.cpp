@@ -73,8 +73,7 @@ std::string magnitude_text(double x) {
 }
 
 std::string beyond_range(double x) {
-  return " has a coordinate of magnitude " + magnitude_text(x) + ", beyond the supported range of +-" +
-         max_coordinate_text + " (areas and moments would overflow)";
+  return " has a coordinate of magnitude " + magnitude_text(x) + ", " + coordinate_range_reason(x);
 }
 
 }  // namespace

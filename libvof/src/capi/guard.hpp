@@ -74,25 +74,29 @@ void require_capacity(std::int64_t n, const char* name);
 [[noreturn]] void throw_not_finite_vertex(std::int64_t n, const double* xy, const char* name);
 
 /// Throws VOF_ERROR_INVALID_ARGUMENT naming the first vertex of xy with a
-/// coordinate beyond max_coordinate (common/limits.hpp).
+/// coordinate outside the range of common/limits.hpp.
 [[noreturn]] void throw_out_of_range_vertex(std::int64_t n, const double* xy, const char* name);
 
 /// Copies n interleaved points into out[0..n-1], throwing
 /// VOF_ERROR_NOT_FINITE (naming the argument and the vertex) on NaN or
-/// infinity and VOF_ERROR_INVALID_ARGUMENT beyond max_coordinate. Inline and
+/// infinity and VOF_ERROR_INVALID_ARGUMENT outside the coordinate range
+/// (common/limits.hpp: 0 or 1e-50 <= |x| <= 1e50). Inline and
 /// branch-free on the success path: it sits in front of every hot geometry
 /// kernel.
 inline void read_points_into(std::int64_t n, const double* xy, const char* name, Vec2* out) {
   require_pointer(xy, name);
   double finite_probe = 0.0;  // x * 0 is NaN exactly when x is NaN or infinite
   double magnitude = 0.0;
+  int tiny = 0;  // coordinates with 0 < |x| < min_coordinate
   for (std::int64_t i = 0; i < n; ++i) {
     out[i] = {xy[2 * i], xy[2 * i + 1]};
     finite_probe += xy[2 * i] * 0.0 + xy[2 * i + 1] * 0.0;
-    magnitude = std::max(magnitude, std::max(std::abs(xy[2 * i]), std::abs(xy[2 * i + 1])));
+    const double ax = std::abs(xy[2 * i]), ay = std::abs(xy[2 * i + 1]);
+    magnitude = std::max(magnitude, std::max(ax, ay));
+    tiny |= static_cast<int>(ax < min_coordinate && ax > 0.0) | static_cast<int>(ay < min_coordinate && ay > 0.0);
   }
   if (finite_probe != 0.0) throw_not_finite_vertex(n, xy, name);
-  if (!within_coordinate_range(magnitude)) throw_out_of_range_vertex(n, xy, name);
+  if (magnitude > max_coordinate || tiny != 0) throw_out_of_range_vertex(n, xy, name);
 }
 
 /// Copies n interleaved points, throwing VOF_ERROR_NOT_FINITE (naming the

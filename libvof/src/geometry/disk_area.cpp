@@ -132,7 +132,7 @@ double polygon_ellipse_area(std::span<const Vec2> polygon, const Ellipse& ellips
     // semi-axes they overflow (a semi-axis of 1e-80 against a unit square
     // gave NaN), and the polygon could not place its edges on the scale of
     // the ellipse anyway.
-    if (!within_coordinate_range(mapped[i].x) || !within_coordinate_range(mapped[i].y)) {
+    if (!(std::abs(mapped[i].x) <= max_coordinate) || !(std::abs(mapped[i].y) <= max_coordinate)) {
       char text[160];
       std::snprintf(text, sizeof text,
                     "the ellipse's semi-axes (%.3g, %.3g) are too small for the polygon: its vertex %zu lies more "

@@ -154,3 +154,4 @@ endif()
 # Verification suites kept in files of their own.
 include(${CMAKE_CURRENT_SOURCE_DIR}/lagrangian_verification.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/ale_verification.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/flow_verification.cmake)

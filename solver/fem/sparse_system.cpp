@@ -75,8 +75,14 @@ bool SparseSystem::solve(std::span<const double> rhs, std::span<double> x, std::
   if (n_unknowns_ == 0) return true;
   Matrix& m = *matrix_;
   if (!m.analysed) {
+    // UMFPACK's symbolic analysis reads the values for its statistics of the
+    // diagonal (and so its strategy): analysed with every entry 1, it depends
+    // on the pattern alone, not on which step solves first, so that a run
+    // restarted from a checkpoint factorizes exactly as the uninterrupted one.
     m.lu.umfpackControl()(UMFPACK_ORDERING) = ordering_;
-    m.lu.analyzePattern(m.a);
+    Eigen::SparseMatrix<double> pattern = m.a;
+    std::fill(pattern.valuePtr(), pattern.valuePtr() + pattern.nonZeros(), 1.0);
+    m.lu.analyzePattern(pattern);
     if (m.lu.info() != Eigen::Success) {
       message = "UMFPACK: symbolic analysis of the system failed";
       return false;

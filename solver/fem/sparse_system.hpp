@@ -4,7 +4,7 @@
 // SuiteSparse UMFPACK (the system is unsymmetric in general: the
 // co-rotational material tangent, the geometric stiffness and the pressure
 // rows of the generalized trapezoidal rule). The symbolic analysis is done
-// once; every iteration only refactorizes.
+// once, on the pattern alone; every iteration only refactorizes.
 #pragma once
 
 #include <cstdint>

@@ -76,6 +76,7 @@ add_library(vof_objects OBJECT
   src/topology/mesh.cpp
   src/topology/mesh_build.cpp
   src/topology/mesh_validate.cpp
+  src/topology/mesh_conformity.cpp
   # --- end mesh topology ---
 )
 # C++20 inside; the public interface is C and asks nothing of its callers.

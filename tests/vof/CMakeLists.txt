@@ -42,6 +42,7 @@ target_compile_definitions(remap_adversarial_test PRIVATE VOF_TEST_DATA_DIR="${P
 # --- mesh topology ---
 vof_unit_test(topology_test)
 target_compile_definitions(topology_test PRIVATE VOF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+vof_unit_test(mesh_conformity_test)
 # --- end mesh topology ---
 # --- propagation and remap ---
 vof_unit_test(remap_moved_mesh_test)

@@ -53,7 +53,7 @@ TEST(CoordinateRange, EllipsesTooThinForThePolygonAndHugeCentroidsAreRefused) {
     const double axes[2] = {thin, 1.0};
     EXPECT_EQ(vof_polygon_ellipse_area(4, twice.data(), center, axes, 0.3, &area), VOF_ERROR_INVALID_ARGUMENT);
     EXPECT_NE(message().find("argument 'semi_axes[0]' is " + std::string(thin == 1e-80 ? "1e-80" : "1e-160") +
-                             ", must be in [1e-50, 1e+50]"),
+                             ", must be in [1e-50, 1e+50] (lengths of the disk areas)"),
               std::string::npos)
         << message();
     EXPECT_EQ(area, -1.0);
@@ -81,25 +81,34 @@ TEST(CoordinateRange, EllipsesTooThinForThePolygonAndHugeCentroidsAreRefused) {
   EXPECT_EQ(centroid[0], -1.0);
 }
 
-// Non-zero coordinates below 1e-50 (found by the polygon fuzz target): the
+// Non-zero coordinates below 1e-140 (found by the polygon fuzz target): the
 // products in the exact predicates underflowed, orient2d((1e-200, 0),
 // (0, 0), (1, 1e-160)) returned 0 instead of -1 and the intersection failed
 // with "internal error: result boundary does not close". They are refused
-// naming the vertex; 0 and 1e-50 itself are fine.
+// naming the vertex; 0 and 1e-140 itself are fine, and a constructed point
+// below 1e-140 comes out as 0 (outputs are valid inputs).
 TEST(CoordinateRange, TinyNonZeroCoordinatesAreRefused) {
   const double polygon[8] = {1, 1e-160, 1e-160, 1e-160, 1e-200, 0, 0, 0};
   const std::vector<double> big = square(2.0);
   double area = -1.0;
   EXPECT_EQ(vof_polygon_boolean_area(VOF_BOOLEAN_INTERSECTION, 4, polygon, 4, big.data(), &area),
             VOF_ERROR_INVALID_ARGUMENT);
-  EXPECT_NE(message().find("argument 'a_xy': vertex 0 has a coordinate of magnitude 1e-160, below 1e-50 and not 0"),
+  EXPECT_NE(message().find("argument 'a_xy': vertex 0 has a coordinate of magnitude 1e-160, below 1e-140 and not 0"),
             std::string::npos)
       << message();
   EXPECT_EQ(area, -1.0);
-  const double at_the_limit[8] = {0, 0, 1, 0, 1, 1e-50, 0, 1e-50};
+  const double at_the_limit[8] = {0, 0, 1, 0, 1, 1e-140, 0, 1e-140};
   ASSERT_EQ(vof_polygon_area(4, at_the_limit, VOF_AREA_CROSS_PRODUCT, &area), VOF_SUCCESS) << message();
-  EXPECT_EQ(area, 1e-50);
-  const double p[2] = {1e-60, 0.5};
+  EXPECT_EQ(area, 1e-140);
+  // The triangle (-1e-140, -1e-140), (1e-140, -1e-140), (0, 1e-140) cut at
+  // y = 0 has its corners at x = +-5e-141: written as 0.
+  const double triangle[6] = {-1e-140, -1e-140, 1e-140, -1e-140, 0, 1e-140}, normal[2] = {0, 1};
+  std::int64_t offsets[2], n_pieces = 0, n_vertices = 0;
+  double pieces[16];
+  ASSERT_EQ(vof_clip_halfplane(3, triangle, normal, 0.0, 1, 8, offsets, pieces, &n_pieces, &n_vertices), VOF_SUCCESS)
+      << message();
+  for (std::int64_t i = 0; i < 2 * n_vertices; ++i) EXPECT_TRUE(pieces[i] == 0.0 || std::abs(pieces[i]) >= 1e-140);
+  const double p[2] = {1e-150, 0.5};
   vof_location location;
   EXPECT_EQ(vof_point_in_polygon_crossing(p, 4, big.data(), &location), VOF_ERROR_INVALID_ARGUMENT);
 }

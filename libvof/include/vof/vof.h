@@ -41,12 +41,13 @@
  *    overflow (an area of elements near the limit, remapped field values
  *    near the double range) are VOF_ERROR_NOT_FINITE naming the element,
  *    never a success with inf or NaN.
- *  - A non-zero coordinate (radius, semi-axis) must be at least 1e-50 in
- *    magnitude (since 0.2.1): below, the products in the exact predicates
- *    underflow and exactness is lost; such inputs are rejected with
- *    VOF_ERROR_INVALID_ARGUMENT (write 0 instead). An ellipse whose
- *    semi-axes put a polygon's vertex more than 1e50 semi-axes from its
- *    centre is rejected likewise.
+ *  - A non-zero coordinate must be at least 1e-140 in magnitude, a radius
+ *    or semi-axis at least 1e-50 (since 0.2.1): below, the products in the
+ *    exact predicates (fourth powers in the disk areas) underflow; such
+ *    inputs are rejected with VOF_ERROR_INVALID_ARGUMENT (write 0 instead).
+ *    Constructed coordinates below 1e-140 are written as 0, so that every
+ *    output is a valid input. An ellipse whose semi-axes put a polygon's
+ *    vertex more than 1e50 semi-axes from its centre is rejected likewise.
  *
  * THREAD SAFETY
  *  - All geometry functions are reentrant. A vof_mesh is immutable after
@@ -388,7 +389,12 @@ typedef struct vof_mesh vof_mesh;
  * clockwise (inverted), zero-area (degenerate) or self-intersecting (not
  * simple, e.g. a bow-tie quadrilateral) elements, an edge shared by
  * more than two elements or twice in the same direction (non-manifold), and
- * two elements with the same node set (duplicate).
+ * two elements with the same node set (duplicate). Also rejected, naming
+ * the nodes or elements (since 0.2.1): a mesh that is not conforming (a
+ * node on another element's edge: a hanging node; distinct nodes at one
+ * point), elements that overlap (crossing boundary edges, an element inside
+ * another, elements wrapping twice around a node: a fold), and a domain
+ * boundary that touches itself at a node (a pinched node).
  * @param[in] n_nodes number of nodes, node_xy has 2*n_nodes entries
  * @param[in] n_elements number of elements, owned and halo
  * @param[in] n_owned_elements owned elements come first; pass n_elements
@@ -772,7 +778,9 @@ VOF_API vof_status vof_reconstruct_materials(
  * @brief A mesh of the same topology as `mesh` with new node coordinates
  * (copied). The topology is shared and not rebuilt; the element shapes are
  * validated as in vof_mesh_create (inverted or degenerate elements of the
- * moved mesh are VOF_ERROR_INVALID_MESH naming the element).
+ * moved mesh are VOF_ERROR_INVALID_MESH naming the element), and so is the
+ * covering around every node (a fold: elements wrapping around a node
+ * twice without any of them inverting; since 0.2.1).
  * @param[in] node_xy 2 * n_nodes coordinates
  * @since 0.2.0
  */

@@ -18,12 +18,12 @@ namespace {
 
 double read_positive(double v, const char* name) {
   if (!std::isfinite(v)) throw Error(VOF_ERROR_NOT_FINITE, std::string("argument '") + name + "' is NaN or infinite");
-  if (!(v > 0.0) || !vof::within_coordinate_range(v)) {
+  if (!(v >= vof::min_length && v <= vof::max_coordinate)) {
     char value[32];
     std::snprintf(value, sizeof value, "%.6g", v);
     throw Error(VOF_ERROR_INVALID_ARGUMENT, std::string("argument '") + name + "' is " + value +
-                                                ", must be in [" + vof::min_coordinate_text + ", " +
-                                                vof::max_coordinate_text + "] (the coordinate range)");
+                                                ", must be in [" + vof::min_length_text + ", " +
+                                                vof::max_coordinate_text + "] (lengths of the disk areas)");
   }
   return v;
 }

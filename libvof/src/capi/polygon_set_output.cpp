@@ -1,5 +1,7 @@
 #include "capi/polygon_set_output.hpp"
 
+#include "common/limits.hpp"
+
 #include <string>
 
 #include "capi/guard.hpp"
@@ -23,8 +25,8 @@ void write_polygon_set(const PolygonSet& set, std::int64_t polygon_capacity, std
   if (vertices > 0) require_pointer(xy, "xy");
   for (std::int64_t k = 0; k <= polygons; ++k) offsets[k] = set.offsets[static_cast<std::size_t>(k)];
   for (std::int64_t i = 0; i < vertices; ++i) {
-    xy[2 * i] = set.vertices[static_cast<std::size_t>(i)].x;
-    xy[2 * i + 1] = set.vertices[static_cast<std::size_t>(i)].y;
+    xy[2 * i] = output_coordinate(set.vertices[static_cast<std::size_t>(i)].x);
+    xy[2 * i + 1] = output_coordinate(set.vertices[static_cast<std::size_t>(i)].y);
   }
 }
 

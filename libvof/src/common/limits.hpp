@@ -8,16 +8,22 @@
 // At the other end, products of tiny coordinates and of the round-off
 // terms of their differences underflow: orient2d((1e-200, 0), (0, 0),
 // (1, 1e-160)) came out 0, not -1, and a Boolean operation then failed. A
-// non-zero coordinate must be at least 1e-50 in magnitude (products of two
-// such terms stay above 1e-300).
+// non-zero coordinate must be at least 1e-140 in magnitude (products of two
+// stay above 1e-280, the range in which the predicates are exact).
+// Constructed coordinates (intersection points) below it are written as 0,
+// an absolute change below 1e-140, so that every output is a valid input.
+// Radii and semi-axes must be at least 1e-50: the disk areas take fourth
+// powers of lengths.
 #pragma once
 
 namespace vof {
 
 constexpr double max_coordinate = 1e50;
 constexpr const char* max_coordinate_text = "1e+50";
-constexpr double min_coordinate = 1e-50;
-constexpr const char* min_coordinate_text = "1e-50";
+constexpr double min_coordinate = 1e-140;
+constexpr const char* min_coordinate_text = "1e-140";
+constexpr double min_length = 1e-50;
+constexpr const char* min_length_text = "1e-50";
 
 /// Whether x is 0 or min_coordinate <= |x| <= max_coordinate (false for NaN).
 constexpr bool within_coordinate_range(double x) {
@@ -29,7 +35,10 @@ constexpr bool within_coordinate_range(double x) {
 constexpr const char* coordinate_range_reason(double x) {
   return (x < 0.0 ? -x : x) > max_coordinate
              ? "beyond the supported range of +-1e+50 (areas and moments would overflow)"
-             : "below 1e-50 and not 0 (the exact predicates would underflow; write 0)";
+             : "below 1e-140 and not 0 (the exact predicates would underflow; write 0)";
 }
+
+/// A constructed coordinate as libvof writes it: 0 below min_coordinate.
+constexpr double output_coordinate(double x) { return (x < 0.0 ? -x : x) < min_coordinate ? 0.0 : x; }
 
 }  // namespace vof

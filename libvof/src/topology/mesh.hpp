@@ -47,9 +47,22 @@ class Mesh {
   /// classification; a bow-tie is self-intersecting even where its signed
   /// area is positive), and have a positive signed area by eq. (61).
   ///
+  /// Conformity rule (mesh_conformity.cpp): the elements cover every point
+  /// of the plane at most once. Free edges (boundary edges and the halo
+  /// frontier) meet only at common end nodes (a node on another one's edge
+  /// is a hanging node, coincident nodes are duplicates, crossing edges
+  /// overlapping elements); the element corners around every node cover
+  /// each direction at most once, and all directions exactly once (winding
+  /// number 1) around a node with no free edge (else the mesh folds); no
+  /// free-edge loop lies inside another part of the mesh. The domain
+  /// boundary must not touch itself at a node (a pinched node: parts of the
+  /// mesh meeting at one node only), where the remap's boundary ghosts
+  /// would overlap; on the halo frontier a pinch is allowed.
+  ///
   /// Checks run in this order, the first failure is reported: arguments,
   /// offsets, per element (node range, repeated node, shape), duplicate node
-  /// sets, then non-manifold edges while Alg. 4 pairs the edges.
+  /// sets, then non-manifold edges while Alg. 4 pairs the edges, then
+  /// conformity (free edges, corners, loops).
   ///
   /// @param nodes node coordinates, indexed by 0-based node number
   /// @param n_owned_elements elements 0 .. n_owned_elements-1 are owned, the
@@ -62,10 +75,12 @@ class Mesh {
 
   /// The relocated mesh of Sect. 5.4 (x+ from x-): the topology of
   /// `topology` (copied, not rebuilt: no Alg. 3 / Alg. 4) with new node
-  /// coordinates. The element shapes are validated by the rule above; throws
+  /// coordinates. The element shapes are validated by the rule above, and
+  /// the corners around every node by the conformity rule (a fold); throws
   /// VOF_ERROR_INVALID_ARGUMENT if nodes.size() != topology.n_nodes(),
   /// VOF_ERROR_NOT_FINITE for a NaN or infinite coordinate (naming the node),
-  /// VOF_ERROR_INVALID_MESH for an inverted or degenerate element (naming it).
+  /// VOF_ERROR_INVALID_MESH for an inverted or degenerate element (naming it)
+  /// or a fold (naming the node and its elements).
   /// The new mesh has the same topology identity (see same_topology).
   Mesh(const Mesh& topology, std::vector<Vec2> nodes);
 
@@ -174,6 +189,8 @@ class Mesh {
   void check_duplicates() const;
   void build_edge_neighbours(const IndexArray& incidence_position);
   void collect_boundary_edges();
+  void check_conformity() const;
+  void check_folds() const;
 
   int index_base_;
   std::int64_t n_owned_elements_;

@@ -1,7 +1,8 @@
 // Construction of a Mesh: argument checks, element validation and the
-// duplicate check (mesh_validate.cpp), Alg. 3, Alg. 4 and the boundary edges.
-// Every step is a fixed number of passes over the connectivity: O(N) time
-// and memory.
+// duplicate check (mesh_validate.cpp), Alg. 3, Alg. 4, the boundary edges and
+// the conformity check (mesh_conformity.cpp). Every step is a fixed number of
+// passes over the connectivity: O(N) time and memory (the conformity check
+// adds a sort of the B boundary edges, O(B log B)).
 #include <cmath>
 #include <limits>
 
@@ -27,11 +28,11 @@ void check_coordinates(const std::vector<Vec2>& nodes, int index_base) {
       throw Error(VOF_ERROR_NOT_FINITE, "node " + numbered(static_cast<std::int64_t>(x), index_base) +
                                             " has a NaN or infinite coordinate");
     }
-    if (!within_coordinate_range(nodes[x].x) || !within_coordinate_range(nodes[x].y)) {
-      throw Error(VOF_ERROR_INVALID_ARGUMENT,
-                  "node " + numbered(static_cast<std::int64_t>(x), index_base) +
-                      " has a coordinate beyond the supported range of +-" + max_coordinate_text +
-                      " (areas and moments would overflow)");
+    for (const double c : {nodes[x].x, nodes[x].y}) {
+      if (!within_coordinate_range(c)) {
+        throw Error(VOF_ERROR_INVALID_ARGUMENT, "node " + numbered(static_cast<std::int64_t>(x), index_base) +
+                                                    " has a coordinate " + coordinate_range_reason(c));
+      }
     }
   }
 }
@@ -110,8 +111,21 @@ Mesh::Mesh(std::vector<Vec2> nodes, std::int64_t n_owned_elements,
   check_duplicates();
   build_edge_neighbours(incidence_position);
   collect_boundary_edges();
+  check_conformity();
 }
 
+// The moved mesh (x+ of Sect. 5.4) reruns the shape rule and, of the
+// conformity check, the corners around every node (check_folds): node
+// coordinates given anew can fold the mesh around a node without inverting
+// any element (a ring of counter-clockwise elements winding twice around
+// it), and the remap is local -- the swept region of an edge is cut by the
+// elements around its two nodes (corner transport) -- so it needs the
+// corners around each node to tile it once. The free-edge checks are not
+// rerun: the topology, copied, has no new hanging or pinched node, and a
+// boundary that meets itself away from the edge's nodes (self-contact of the
+// body) is beyond the elements the remap looks at: each part is remapped
+// consistently, as if apart. The corner pass costs about a fifth of this
+// constructor on a perturbed 1024^2 quadrilateral mesh.
 Mesh::Mesh(const Mesh& topology, std::vector<Vec2> nodes)
     : index_base_(topology.index_base_),
       n_owned_elements_(topology.n_owned_elements_),
@@ -130,6 +144,7 @@ Mesh::Mesh(const Mesh& topology, std::vector<Vec2> nodes)
   }
   check_coordinates(nodes_, index_base_);
   validate_shapes();
+  check_folds();
 }
 
 // Alg. 3: the list of elements connected to each node, as a counting sort of

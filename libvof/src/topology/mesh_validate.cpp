@@ -9,6 +9,7 @@
 #include "geometry/predicates.hpp"
 #include "topology/mesh.hpp"
 #include "topology/mesh_errors.hpp"
+#include "topology/mesh_predicates.hpp"
 
 namespace vof {
 namespace {
@@ -18,19 +19,6 @@ using mesh_errors::numbered;
 using mesh_errors::throw_invalid_mesh;
 
 bool lexicographically_less(Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
-
-// Do the closed segments [p0, p1] and [q0, q1] have a point in common?
-bool segments_meet(Vec2 p0, Vec2 p1, Vec2 q0, Vec2 q1) {
-  const int a = orient2d(p0, p1, q0), b = orient2d(p0, p1, q1);
-  const int c = orient2d(q0, q1, p0), d = orient2d(q0, q1, p1);
-  if (a * b > 0 || c * d > 0) return false;
-  if (a != 0 || b != 0 || c != 0 || d != 0) return true;
-  // Collinear: the projections on the line overlap.
-  const bool along_x = std::abs(p1.x - p0.x) + std::abs(q1.x - q0.x) >= std::abs(p1.y - p0.y) + std::abs(q1.y - q0.y);
-  const auto [p_lo, p_hi] = std::minmax(along_x ? p0.x : p0.y, along_x ? p1.x : p1.y);
-  const auto [q_lo, q_hi] = std::minmax(along_x ? q0.x : q0.y, along_x ? q1.x : q1.y);
-  return p_lo <= q_hi && q_lo <= p_hi;
-}
 
 // Does the edge b -> c turn back along the edge a -> b (collinear, opposite)?
 bool folds_back(Vec2 a, Vec2 b, Vec2 c) { return orient2d(a, b, c) == 0 && dot(b - a, c - b) < 0.0; }
@@ -89,6 +77,18 @@ void check_shape(std::span<const Vec2> polygon, std::int64_t e, int base) {
 }
 
 }  // namespace
+
+bool segments_meet(Vec2 p0, Vec2 p1, Vec2 q0, Vec2 q1) {
+  const int a = orient2d(p0, p1, q0), b = orient2d(p0, p1, q1);
+  const int c = orient2d(q0, q1, p0), d = orient2d(q0, q1, p1);
+  if (a * b > 0 || c * d > 0) return false;
+  if (a != 0 || b != 0 || c != 0 || d != 0) return true;
+  // Collinear: the projections on the line overlap.
+  const bool along_x = std::abs(p1.x - p0.x) + std::abs(q1.x - q0.x) >= std::abs(p1.y - p0.y) + std::abs(q1.y - q0.y);
+  const auto [p_lo, p_hi] = std::minmax(along_x ? p0.x : p0.y, along_x ? p1.x : p1.y);
+  const auto [q_lo, q_hi] = std::minmax(along_x ? q0.x : q0.y, along_x ? q1.x : q1.y);
+  return p_lo <= q_hi && q_lo <= p_hi;
+}
 
 void Mesh::validate_elements(std::span<const std::int64_t> element_nodes) {
   const std::int64_t n_np = n_nodes();

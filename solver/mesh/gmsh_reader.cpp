@@ -16,25 +16,26 @@ namespace {
 constexpr int gmsh_point = 15, gmsh_line = 1, gmsh_triangle = 2, gmsh_quadrangle = 3;
 constexpr std::int64_t max_tag = std::int64_t{1} << 53;  // the integers a double holds exactly
 
-// The file as lines, read one at a time with line numbers for messages.
+// The file as a stream of lines, read one at a time (only the current line
+// is kept: a mesh file of any size costs one line of memory here), numbered
+// for messages.
 class LineCursor {
  public:
   explicit LineCursor(const std::string& path) : path_(path) {
     std::error_code error;
     if (std::filesystem::is_directory(path, error)) throw CaseError(path + ": is a directory, not a Gmsh mesh file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw CaseError(path + ": cannot open the Gmsh mesh file");
-    std::string line;
-    while (std::getline(in, line)) {
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      lines_.push_back(line);
-    }
+    in_.open(path, std::ios::binary);
+    if (!in_) throw CaseError(path + ": cannot open the Gmsh mesh file");
   }
-  bool done() const { return next_ >= lines_.size(); }
-  std::int64_t line_number() const { return static_cast<std::int64_t>(next_); }  // of the last line read
+  /// No line left: the next character is the end of the file.
+  bool done() { return in_.peek() == std::ifstream::traits_type::eof(); }
+  std::int64_t line_number() const { return line_number_; }  // of the last line read
+  /// The next line, valid until the following call.
   const std::string& next_line(const char* expected) {
-    if (done()) throw error_here(std::string("unexpected end of file: expected ") + expected);
-    return lines_[next_++];
+    if (!std::getline(in_, line_)) throw error_here(std::string("unexpected end of file: expected ") + expected);
+    ++line_number_;
+    if (!line_.empty() && line_.back() == '\r') line_.pop_back();
+    return line_;
   }
   /// The whitespace-separated numbers of the next line (at least `min_count`).
   std::vector<double> next_numbers(std::size_t min_count, const char* expected) {
@@ -65,8 +66,9 @@ class LineCursor {
 
  private:
   std::string path_;
-  std::vector<std::string> lines_;
-  std::size_t next_ = 0;
+  std::ifstream in_;
+  std::string line_;
+  std::int64_t line_number_ = 0;
 };
 
 /// The integer a number of the file stands for: a whole number in
@@ -205,6 +207,10 @@ void read_elements(LineCursor& cursor, GmshFile& file) {
       for (std::size_t k = 1; k < v.size(); ++k) {
         const std::int64_t tag = whole_number(v[k], cursor, "a node tag");
         if (!file.nodes.count(tag)) throw cursor.error_here("element " + std::to_string(element) + " refers to unknown node " + std::to_string(tag));
+        // A repeated node degenerates the element; said here, before the
+        // physical groups are matched with edges that then do not exist.
+        if (std::find(node_tags.begin(), node_tags.end(), tag) != node_tags.end())
+          throw cursor.error_here("element " + std::to_string(element) + " has node " + std::to_string(tag) + " twice");
         node_tags.push_back(tag);
       }
       if (type == gmsh_triangle || type == gmsh_quadrangle) {
@@ -252,6 +258,61 @@ std::string physical_name(const GmshFile& file, int dim, std::int64_t tag) {
   return it != file.physical_names.end() ? it->second : std::to_string(tag);
 }
 
+std::vector<std::int64_t> physicals_of(const GmshFile& file, int dim, std::int64_t entity) {
+  const auto it = file.entity_physicals.find({dim, entity});
+  return it != file.entity_physicals.end() ? it->second : std::vector<std::int64_t>{};
+}
+
+// The nodes of the mesh: the tags of the nodes of triangles and quadrangles,
+// ascending (mesh node n has tag tags[n]); a sorted vector, a fraction of the
+// memory of a tree of the tags.
+std::vector<std::int64_t> mesh_node_tags(const GmshFile& file) {
+  std::vector<std::int64_t> tags;
+  for (const Element2D& e : file.elements) tags.insert(tags.end(), e.node_tags.begin(), e.node_tags.end());
+  std::sort(tags.begin(), tags.end());
+  tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
+  tags.shrink_to_fit();
+  return tags;
+}
+
+// The mesh node of a tag, -1 if no triangle or quadrangle has it.
+std::int64_t mesh_node(const std::vector<std::int64_t>& tags, std::int64_t tag) {
+  const auto it = std::lower_bound(tags.begin(), tags.end(), tag);
+  return it != tags.end() && *it == tag ? it - tags.begin() : -1;
+}
+
+using NodePair = std::pair<std::int64_t, std::int64_t>;  // ascending
+using ElementEdges = std::map<NodePair, std::vector<std::pair<std::int64_t, int>>>;
+
+NodePair node_pair(std::int64_t a, std::int64_t b) { return {std::min(a, b), std::max(a, b)}; }
+
+// The element edges (element, local edge) of every node pair of a line of a
+// physical group, by pair: the edge sets need no other edge, and a map of
+// all edges would cost more than the mesh. A pair that is no element edge
+// is missing (a line whose node is no mesh node is refused later).
+ElementEdges edges_of_physical_lines(const GmshFile& file, const Mesh2D& mesh, const std::vector<std::int64_t>& tags) {
+  std::set<NodePair> pairs;
+  for (const LowerElement& l : file.lower) {
+    if (l.dim != 1 || physicals_of(file, 1, l.entity).empty()) continue;
+    const std::int64_t a = mesh_node(tags, l.node_tags[0]), b = mesh_node(tags, l.node_tags[1]);
+    if (a >= 0 && b >= 0) pairs.insert(node_pair(a, b));
+  }
+  std::vector<char> on_line(static_cast<std::size_t>(mesh.n_nodes()), 0);
+  for (const NodePair& p : pairs) on_line[static_cast<std::size_t>(p.first)] = on_line[static_cast<std::size_t>(p.second)] = 1;
+  ElementEdges edges;
+  for (std::int64_t e = 0; e < mesh.n_elements(); ++e) {
+    const std::int64_t begin = mesh.element_offsets[static_cast<std::size_t>(e)];
+    const int n = static_cast<int>(mesh.element_offsets[static_cast<std::size_t>(e) + 1] - begin);
+    for (int i = 0; i < n; ++i) {
+      const std::int64_t a = mesh.element_nodes[static_cast<std::size_t>(begin + i)];
+      const std::int64_t b = mesh.element_nodes[static_cast<std::size_t>(begin + (i + 1) % n)];
+      if (!on_line[static_cast<std::size_t>(a)] || !on_line[static_cast<std::size_t>(b)]) continue;
+      if (pairs.count(node_pair(a, b))) edges[node_pair(a, b)].emplace_back(e, i);
+    }
+  }
+  return edges;
+}
+
 }  // namespace
 
 GmshMesh read_gmsh(const std::string& path) {
@@ -260,60 +321,45 @@ GmshMesh read_gmsh(const std::string& path) {
   Mesh2D& mesh = result.mesh;
 
   // Nodes of the 2D elements, in tag order.
-  std::set<std::int64_t> used;
-  for (const Element2D& e : file.elements) used.insert(e.node_tags.begin(), e.node_tags.end());
-  std::map<std::int64_t, std::int64_t> index;
-  for (std::int64_t tag : used) {
-    index[tag] = mesh.n_nodes();
+  const std::vector<std::int64_t> tags = mesh_node_tags(file);
+  for (std::int64_t tag : tags) {
     mesh.node_xy.push_back(file.nodes.at(tag)[0]);
     mesh.node_xy.push_back(file.nodes.at(tag)[1]);
   }
 
-  auto physicals_of = [&file](int dim, std::int64_t entity) {
-    const auto it = file.entity_physicals.find({dim, entity});
-    return it != file.entity_physicals.end() ? it->second : std::vector<std::int64_t>{};
-  };
-  std::map<std::string, std::set<std::int64_t>> node_sets;
+  // Node sets collected with repeats, sorted and made unique at the end.
+  std::map<std::string, std::vector<std::int64_t>> node_sets;
   mesh.element_offsets.push_back(0);
   for (const Element2D& e : file.elements) {
-    for (std::int64_t tag : e.node_tags) mesh.element_nodes.push_back(index.at(tag));
+    for (std::int64_t tag : e.node_tags) mesh.element_nodes.push_back(mesh_node(tags, tag));
     mesh.element_offsets.push_back(static_cast<std::int64_t>(mesh.element_nodes.size()));
-    const std::vector<std::int64_t> physicals = physicals_of(2, e.entity);
+    const std::vector<std::int64_t> physicals = physicals_of(file, 2, e.entity);
     mesh.element_groups.push_back(physicals.empty() ? "" : physical_name(file, 2, physicals[0]));
     if (!physicals.empty()) {
-      for (std::int64_t tag : e.node_tags) node_sets[mesh.element_groups.back()].insert(index.at(tag));
+      std::vector<std::int64_t>& set = node_sets[mesh.element_groups.back()];
+      for (std::int64_t tag : e.node_tags) set.push_back(mesh_node(tags, tag));
     }
     result.element_lines.push_back(e.line);
   }
 
-  // Element edges by their (unordered) node pair, for the edge sets.
-  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::pair<std::int64_t, int>>> edges;
-  for (std::int64_t e = 0; e < mesh.n_elements(); ++e) {
-    const std::int64_t begin = mesh.element_offsets[static_cast<std::size_t>(e)];
-    const int n = static_cast<int>(mesh.element_offsets[static_cast<std::size_t>(e) + 1] - begin);
-    for (int i = 0; i < n; ++i) {
-      const std::int64_t a = mesh.element_nodes[static_cast<std::size_t>(begin + i)];
-      const std::int64_t b = mesh.element_nodes[static_cast<std::size_t>(begin + (i + 1) % n)];
-      edges[{std::min(a, b), std::max(a, b)}].emplace_back(e, i);
-    }
-  }
+  const ElementEdges edges = edges_of_physical_lines(file, mesh, tags);
   std::map<std::string, std::vector<std::pair<std::int64_t, int>>> edge_sets;
   std::set<std::string> interior_curves;
   for (const LowerElement& l : file.lower) {
-    for (std::int64_t physical : physicals_of(l.dim, l.entity)) {
+    for (std::int64_t physical : physicals_of(file, l.dim, l.entity)) {
       const std::string name = physical_name(file, l.dim, physical);
       std::vector<std::int64_t> nodes;
       for (std::int64_t tag : l.node_tags) {
-        const auto it = index.find(tag);
-        if (it == index.end()) {
+        const std::int64_t node = mesh_node(tags, tag);
+        if (node < 0) {
           throw CaseError(path + ":" + std::to_string(l.line) + ": node " + std::to_string(tag) + " of physical group '" + name +
                           "' is not a node of any triangle or quadrangle");
         }
-        nodes.push_back(it->second);
-        node_sets[name].insert(it->second);
+        nodes.push_back(node);
+        node_sets[name].push_back(node);
       }
       if (l.dim != 1) continue;
-      const auto edge = edges.find({std::min(nodes[0], nodes[1]), std::max(nodes[0], nodes[1])});
+      const auto edge = edges.find(node_pair(nodes[0], nodes[1]));
       if (edge == edges.end()) {
         throw CaseError(path + ":" + std::to_string(l.line) + ": the line of physical group '" + name + "' is not an element edge");
       }
@@ -321,7 +367,11 @@ GmshMesh read_gmsh(const std::string& path) {
       else interior_curves.insert(name);
     }
   }
-  for (auto& [name, set] : node_sets) mesh.node_sets[name].assign(set.begin(), set.end());
+  for (auto& [name, set] : node_sets) {
+    std::sort(set.begin(), set.end());
+    set.erase(std::unique(set.begin(), set.end()), set.end());
+    mesh.node_sets[name] = std::move(set);
+  }
   for (auto& [name, set] : edge_sets) {
     if (interior_curves.count(name)) continue;  // only a node set: not all on the boundary
     std::sort(set.begin(), set.end());

@@ -1,5 +1,6 @@
 // The Gmsh MSH 4.1 reader (solver/mesh/gmsh_reader.cpp) on
-// data/meshes/two_materials.msh and on broken files.
+// data/meshes/two_materials.msh, on broken files and on a mesh libvof
+// refuses (a hanging node).
 #include <algorithm>
 #include <fstream>
 #include <numeric>
@@ -9,6 +10,7 @@
 
 #include "app/problem_summary.hpp"
 #include "case/case_error.hpp"
+#include "case/case_reader.hpp"
 #include "mesh/gmsh_reader.hpp"
 #include "mesh/vof_mesh.hpp"
 #include "test_files.hpp"
@@ -92,6 +94,10 @@ TEST(GmshReader, RejectsOtherElementTypesNamingTheLine) {
   EXPECT_TRUE(contains(error_of("badnode.msh", replaced("18 2 8 15", "18 2 8 99")), "badnode.msh:108: element 18 refers to unknown node 99"));
   EXPECT_TRUE(contains(error_of("short.msh", replaced("18 2 8 15", "18 2 8")), "short.msh:108: element 18 needs exactly 3 nodes"));
   EXPECT_TRUE(contains(error_of("cut.msh", original().substr(0, original().find("$EndElements"))), "unexpected end of file"));
+  // A repeated node was reported as a physical line that is no element
+  // edge (the edge it removed), or as a node of no element.
+  EXPECT_TRUE(contains(error_of("repeated.msh", replaced("18 2 8 15", "18 2 2 15")), "repeated.msh:108: element 18 has node 2 twice"));
+  EXPECT_TRUE(contains(error_of("repeated_last.msh", replaced("20 8 3 9", "20 8 8 9")), "element 20 has node 8 twice"));
 }
 
 // Tags, types and counts are whole numbers in range, checked before the
@@ -118,6 +124,70 @@ TEST(GmshReader, ClockwiseElementIsRejectedByLibvof) {
     EXPECT_TRUE(contains(e.what(), "inverted"));
     EXPECT_FALSE(contains(e.what(), "invalid mesh: invalid mesh")) << e.what();
     EXPECT_TRUE(contains(e.what(), "ReverseMesh")) << e.what();  // how to fix a reversed surface
+  }
+}
+
+// Two unit quadrangles on the left and a 1 x 2 one on the right whose left
+// side passes through node 4 (1, 1), the middle node of the left pair.
+const char* hanging_node_msh = R"($MeshFormat
+4.1 0 8
+$EndMeshFormat
+$Nodes
+1 8 1 8
+2 1 0 8
+1
+2
+3
+4
+5
+6
+7
+8
+0 0 0
+1 0 0
+0 1 0
+1 1 0
+0 2 0
+1 2 0
+2 0 0
+2 2 0
+$EndNodes
+$Elements
+1 3 1 3
+2 1 3 3
+1 1 2 4 3
+2 3 4 6 5
+3 2 7 8 6
+$EndElements
+)";
+
+TEST(GmshReader, HangingNodeIsRejectedByLibvof) {
+  const Mesh2D mesh = read_gmsh(write_temporary("hanging.msh", hanging_node_msh)).mesh;
+  ASSERT_EQ(mesh.n_elements(), 3);
+  try {
+    VofMesh{mesh};
+    FAIL() << "accepted a hanging node";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "invalid mesh: node 3, at (1, 1), lies on the edge 5-1 of element 2: the mesh is not conforming "
+              "(hanging node)");
+  }
+}
+
+// What `mmale --check` does: the case is refused, the message in the
+// numbering of the Gmsh elements.
+TEST(GmshReader, CaseWithAHangingNodeIsRefused) {
+  const std::string msh = write_temporary("hanging_case.msh", hanging_node_msh);
+  const std::string toml = write_temporary("hanging_case.toml", "[mesh]\ntype = \"gmsh\"\nfile = \"" + msh +
+                                                                  "\"\n[materials.soil]\nmodel = \"linear_elastic\"\n"
+                                                                  "density = 1.0\nparameters = { young_modulus = 1.0e6, "
+                                                                  "poisson_ratio = 0.3 }\n[time]\nend = 1.0\ndt = 0.5\n");
+  try {
+    read_case(toml);
+    FAIL() << "accepted a hanging node";
+  } catch (const CaseError& e) {
+    EXPECT_TRUE(contains(e.what(), "lies on the edge 5-1 of element 2: the mesh is not conforming (hanging node)"));
+    EXPECT_TRUE(contains(e.what(), "elements numbered from 0 in file order"));
   }
 }
 

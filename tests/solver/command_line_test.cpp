@@ -1,7 +1,7 @@
 // The command line (solver/app/command_line.cpp) and the log's helpers
 // (solver/app/run_log.cpp).
+#include <cctype>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -56,10 +56,12 @@ TEST(RunLog, DurationsAndEstimatedTimeLeft) {
 
 // The log's start and finish lines carry the wall-clock time, UTC, ISO 8601.
 TEST(RunLog, TimestampsAreUtcIso8601) {
-  const std::string t = utc_timestamp();
-  ASSERT_EQ(t.size(), 20u) << t;
-  EXPECT_TRUE(std::regex_match(t, std::regex(R"(20[0-9]{2}-[01][0-9]-[0-3][0-9]T[0-2][0-9]:[0-5][0-9]:[0-6][0-9]Z)")))
-      << t;
+  const std::string t = utc_timestamp();  // YYYY-MM-DDThh:mm:ssZ
+  const std::string shape = "dddd-dd-ddTdd:dd:ddZ";
+  ASSERT_EQ(t.size(), shape.size()) << t;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    EXPECT_TRUE(shape[i] == 'd' ? std::isdigit(static_cast<unsigned char>(t[i])) != 0 : t[i] == shape[i]) << t;
+  EXPECT_EQ(t.substr(0, 2), "20");
 }
 
 TEST(RunLog, FileGetsEverythingEvenWhenQuiet) {

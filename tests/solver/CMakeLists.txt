@@ -126,6 +126,13 @@ if(TARGET mmale AND Python3_FOUND)
   add_test(NAME mmale_check_refuses_a_directory_as_mesh
     COMMAND ${expect_exit} 1 "mesh.file: .*: is a directory, not a Gmsh mesh file"
             $<TARGET_FILE:mmale> --check ${CMAKE_CURRENT_SOURCE_DIR}/mesh_is_directory.toml)
+  # A disk that fills during a run (rename() failing with ENOSPC through an
+  # LD_PRELOAD shim built here): the error names the VTU file that could not
+  # be written, the history's own failure is logged apart.
+  add_test(NAME mmale_write_failure_names_the_file
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_write_failure.py $<TARGET_FILE:mmale>
+            ${PROJECT_SOURCE_DIR}/data/cases/undrained_compression.toml
+            ${CMAKE_CURRENT_BINARY_DIR}/mmale_cases/write_failure ${CMAKE_C_COMPILER})
   # Not a terminal: one plain line per step.
   add_test(NAME mmale_plain_progress_lines
     COMMAND ${expect_exit} 0 "\nstep 1  t = 0.1 s \\(10%\\)  dt = 0.1 s  Newton [0-9]+  ETA [^\n]*\nstep 2  t = 0.2 s"
@@ -134,7 +141,7 @@ if(TARGET mmale AND Python3_FOUND)
   set_tests_properties(mmale_help mmale_version mmale_usage_error mmale_rejects_invalid_case mmale_stops_below_dt_min
     mmale_core_setup_error_is_invalid_case mmale_unknown_probe_field_is_invalid_case mmale_plain_progress_lines
     mmale_restart_needs_a_file mmale_restart_of_a_missing_file mmale_reports_out_of_memory
-    mmale_check_refuses_a_bow_tie_element mmale_check_refuses_a_directory_as_mesh
+    mmale_check_refuses_a_bow_tie_element mmale_check_refuses_a_directory_as_mesh mmale_write_failure_names_the_file
     PROPERTIES LABELS "solver;mmale")
   file(GLOB mmale_example_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/cases/*.toml)
   foreach(case_file ${mmale_example_cases})
@@ -155,3 +162,18 @@ endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/lagrangian_verification.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/ale_verification.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/flow_verification.cmake)
+
+# The sanitizer job (CMakePresets.json, "asan") runs the end-to-end cases
+# too, all but the large-settlement footing (minutes under the sanitizers),
+# the out-of-memory test (AddressSanitizer reserves more address space than
+# its limit) and the write-failure test (its LD_PRELOAD shim would come
+# before the sanitizer's runtime): label "sanitized".
+if(TARGET mmale AND Python3_FOUND)
+  get_property(solver_tests DIRECTORY PROPERTY TESTS)
+  foreach(test ${solver_tests})
+    if(test MATCHES "^(mmale|ale)_" AND
+       NOT test MATCHES "^(ale_large_settlement_footing|mmale_reports_out_of_memory|mmale_write_failure_names_the_file)$")
+      set_property(TEST ${test} APPEND PROPERTY LABELS sanitized)
+    endif()
+  endforeach()
+endif()

@@ -27,8 +27,9 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "python", "src"))
-from mmale.results import read_history, read_pvd, read_vtu  # noqa: E402  (the project's own readers)
+# The standard-library VTU/PVD/CSV reader of the solver's tests (any python3).
+sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "tests", "solver"))
+from read_vtu import read_history, read_pvd, read_vtu  # noqa: E402
 
 A, G = 0.05715, 9.81
 MEASURED_T = [0.41, 0.84, 1.19, 1.43, 1.63, 1.83, 1.98, 2.20, 2.32, 2.51, 2.65, 2.83, 2.98, 3.11, 3.33]
@@ -48,12 +49,12 @@ def case_at_level(level, path):
 
 def front(grid):
     """The surge front [m]: where the bottom row's water fraction falls through 0.5."""
-    points, fraction = grid.points, grid.cell_data["volume_fraction_water"]
+    points, fraction = grid["points"], grid["cell_data"]["volume_fraction_water"]
     row = []
-    for e in range(len(grid.offsets)):
-        nodes = grid.connectivity[(grid.offsets[e - 1] if e else 0):grid.offsets[e]]
-        if min(points[nodes, 1]) == 0.0:
-            row.append((points[nodes, 0].mean(), fraction[e], points[nodes, 0].max()))
+    for e, nodes in enumerate(grid["cells"]):
+        xs, ys = [points[n][0] for n in nodes], [points[n][1] for n in nodes]
+        if min(ys) == 0.0:
+            row.append((sum(xs) / len(xs), fraction[e], max(xs)))
     row.sort()
     z = 0.0
     for (x0, f0, _), (x1, f1, _) in zip(row, row[1:]):
@@ -70,9 +71,8 @@ def run(mmale, directory, level):
     out = os.path.join(directory, f"level_{level}")
     finished = subprocess.run([mmale, case, "--quiet", "--output", out]).returncode == 0
     curve = []
-    for dataset in read_pvd(os.path.join(out, f"dam_break_{level}.pvd")):
-        if dataset.part == 0:
-            curve.append((dataset.time * math.sqrt(2 * G / A), front(read_vtu(dataset.path)) / A))
+    for time, path in read_pvd(os.path.join(out, f"dam_break_{level}.pvd")):  # part 0: the VTU files
+        curve.append((time * math.sqrt(2 * G / A), front(read_vtu(path)) / A))
     mass = read_history(os.path.join(out, "history.csv"))["mass_water"]
     drift = max(abs(m / mass[0] - 1.0) for m in mass)
     return finished, curve, drift

@@ -204,7 +204,9 @@ RemapStep::Fields RemapStep::gather(const fem::CoreState& state) const {
       for (int g = 0; g < slots; ++g) {
         const int from = g < n_points ? g : 0;
         const double* stress = &state.stress[state.stress_index(static_cast<int>(e), from, k)];
-        const double* point_state = &state.state[state.state_index(static_cast<int>(e), from, k)];
+        // data() + index, not &state[index]: with no state variables in any
+        // material the vector is empty (UBSan: reference binding to null).
+        const double* point_state = state.state.data() + state.state_index(static_cast<int>(e), from, k);
         std::copy(stress, stress + 4, f.stress[k].begin() + static_cast<std::ptrdiff_t>((e * slots + g) * 4));
         std::copy(point_state, point_state + size,
                   f.state[k].begin() + static_cast<std::ptrdiff_t>((e * slots + g) * size));

@@ -18,6 +18,7 @@
 #include "output/history_plot.hpp"
 #include "case/case_error.hpp"
 #include "case/case_reader.hpp"
+#include "fem/time_text.hpp"
 #include "output/output_directory.hpp"
 #include "mixture/mixture.h"
 #include "vof/vof.h"
@@ -51,8 +52,8 @@ mmale::Checkpoint restore_checkpoint(const std::string& path, const mmale::Probl
   Checkpoint checkpoint = read_checkpoint(path);
   check_checkpoint_matches(checkpoint, case_identity(problem, column_names(history_specs(problem))), path);
   if (checkpoint.loop.time >= problem.time.end_time) {
-    throw std::runtime_error("the checkpoint '" + path + "' is at t = " + std::to_string(checkpoint.loop.time) +
-                             " s, not before time.end = " + std::to_string(problem.time.end_time) +
+    throw std::runtime_error("the checkpoint '" + path + "' is at t = " + time_text(checkpoint.loop.time) +
+                             " s, not before time.end = " + time_text(problem.time.end_time) +
                              " s: nothing to continue (raise time.end to extend the run)");
   }
   simulation.restore(std::move(checkpoint.simulation));
@@ -68,7 +69,7 @@ void log_start(mmale::RunLog& log, const mmale::Problem& problem, const mmale::O
            mixture_version_string() + "), started " + utc_timestamp());
   if (restart) {
     log.info("restarted from " + restart_path + " (" + restart->written_by + ") at t = " +
-             std::to_string(restart->loop.time) + " s after step " +
+             time_text(restart->loop.time) + " s after step " +
              std::to_string(restart->loop.summary.accepted_steps));
     int missing = 0;
     for (const PvdDataSet& d : restart->results.datasets)
